@@ -1,0 +1,3 @@
+pecman_add_library(planner
+  SOURCES params.cpp tree.cpp planner.cpp path.cpp repair.cpp morph.cpp invariants.cpp
+  DEPS pecman::core)

@@ -1,0 +1,164 @@
+#include "central/planner/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pecman::planner {
+
+Planner::Planner(const Params& params, core::WallMap known, Vec2 goal, core::Rng& rng,
+                 const core::Clock* clock)
+    : params_(params),
+      map_(std::move(known)),
+      goal_(goal),
+      rng_(&rng),
+      clock_(clock),
+      tree_(map_.bounds(), params.nodeCell()) {
+  const double area = map_.bounds().width() * map_.bounds().height();
+  // RRT* gamma* for d = 2: 2 (1 + 1/d)^(1/d) (mu(X) / zeta_d)^(1/d).
+  gamma_ = params_.gamma_factor * 2.0 * std::sqrt(1.5) * std::sqrt(area / M_PI);
+  tree_.reserve(static_cast<std::size_t>(params_.iterations) + 16);
+  rebuild();
+  counters_ = Counters{};
+}
+
+core::Result<void> Planner::goalError(const Params& params, const core::WallMap& map, Vec2 goal) {
+  if (auto v = params.validate(); !v) return v;
+  if (!core::isFinite(goal)) return core::makeError("goal is not a finite point");
+  if (!map.bounds().contains(goal)) return core::makeError("goal lies outside the map bounds");
+  if (!map.pointClear(goal, params.clearance)) {
+    return core::makeError("goal lies inside a wall (closer than the clearance " +
+                           std::to_string(params.clearance) + " m to a wall)");
+  }
+  return {};
+}
+
+double Planner::nearRadius() const {
+  const double n = std::max<double>(2.0, static_cast<double>(tree_.liveCount()));
+  return std::min(params_.step, gamma_ * std::sqrt(std::log(n) / n));
+}
+
+Vec2 Planner::sampleFree() {
+  const core::Box& b = map_.bounds();
+  double inset = params_.clearance;
+  if (2.0 * inset >= std::min(b.width(), b.height())) inset = 0.0;
+  return Vec2(rng_->uniform(b.min.x() + inset, b.max.x() - inset),
+              rng_->uniform(b.min.y() + inset, b.max.y() - inset));
+}
+
+NodeId Planner::insertSample(const Vec2& sample, bool check_zones) {
+  // Candidate parents: main-tree nodes within the RRT* radius of the new
+  // point. Once the tree covers the space the sample itself is within the
+  // radius of the tree, so it needs no steering and the nearest node is one
+  // of the candidates: the separate nearest-neighbour query is skipped.
+  const double r = nearRadius();
+  Vec2 p = sample;
+  // Samples come from the free space: one inside an inflated wall is drawn again.
+  if (!map_.pointClear(sample, params_.clearance)) return kNoNode;
+  cand_.clear();
+  auto gather = [&](const Vec2& at) { gatherMain(at, r); };
+  gather(p);
+  if (cand_.empty()) {
+    const NodeId nearest = tree_.nearestIn(sample, kMainTree);
+    if (nearest == kNoNode) return kNoNode;
+    const Vec2 from = tree_.pos(nearest);
+    const double d = core::dist(from, sample);
+    if (d < 1e-9) return kNoNode;
+    if (d > params_.step) p = from + (sample - from) * (params_.step / d);
+    gather(p);
+    if (std::none_of(cand_.begin(), cand_.end(),
+                     [&](const Candidate& c) { return c.node == nearest; })) {
+      cand_.push_back({tree_.cost(nearest), nearest, core::dist(from, p)});
+    }
+  }
+  if (p != sample && !map_.pointClear(p, params_.clearance)) return kNoNode;
+  if (check_zones && !segmentZonesClear(p, p)) return kNoNode;
+  for (Candidate& c : cand_) c.key += c.dist;  // gatherMain stored the cost
+
+  // Choose the parent: cheapest candidate with a free edge (selection, not a
+  // full sort: the first one is usually free).
+  NodeId parent = kNoNode;
+  double cost = kInf;
+  for (std::size_t tried = 0; tried < cand_.size(); ++tried) {
+    std::size_t best = tried;
+    for (std::size_t i = tried + 1; i < cand_.size(); ++i) {
+      if (cand_[i].key < cand_[best].key) best = i;
+    }
+    std::swap(cand_[tried], cand_[best]);
+    const Candidate& c = cand_[tried];
+    if (c.dist < 1e-9) return kNoNode;  // duplicate of an existing node
+    const Vec2 q = tree_.pos(c.node);
+    if (!map_.segmentClear(p, q, params_.clearance)) continue;
+    if (check_zones && !segmentZonesClear(p, q)) continue;
+    parent = c.node;
+    cost = c.key;
+    break;
+  }
+  if (parent == kNoNode) return kNoNode;
+  const NodeId n = tree_.add(p, kMainTree);
+  tree_.link(n, parent);
+  tree_.setCost(n, cost);
+  const auto epoch = static_cast<std::uint32_t>(map_.size());
+  tree_.setEpoch(n, epoch);
+
+  // Rewire: neighbours that get cheaper through n.
+  for (const Candidate& c : cand_) {
+    if (c.node == parent) continue;
+    const double through = cost + c.dist;
+    if (through >= tree_.cost(c.node) - 1e-9) continue;
+    const Vec2 q = tree_.pos(c.node);
+    if (!map_.segmentClear(p, q, params_.clearance)) continue;
+    if (check_zones && !segmentZonesClear(p, q)) continue;
+    tree_.reparent(c.node, n);
+    tree_.setCost(c.node, through);
+    tree_.setEpoch(c.node, epoch);
+    tree_.propagateBelow(c.node);
+  }
+  return n;
+}
+
+void Planner::gatherMain(const Vec2& at, double r) {
+  near_ids_.clear();
+  near_d2_.clear();
+  tree_.gatherNear(at, r, near_ids_, near_d2_);
+  for (std::size_t i = 0; i < near_ids_.size(); ++i) {
+    const NodeId q = near_ids_[i];
+    if (tree_.inMain(q)) cand_.push_back({tree_.cost(q), q, std::sqrt(near_d2_[i])});
+  }
+}
+
+GrowReport Planner::grow(int iterations) {
+  core::Stopwatch sw(clock_);
+  GrowReport rep;
+  for (int i = 0; i < iterations; ++i) {
+    ++rep.iterations;
+    if (insertSample(sampleFree(), false) != kNoNode) ++rep.added;
+  }
+  rep.micros = sw.elapsedMicros();
+  return rep;
+}
+
+GrowReport Planner::growToNodes(std::size_t nodes, int max_iterations) {
+  core::Stopwatch sw(clock_);
+  GrowReport rep;
+  while (tree_.liveCount() < nodes && rep.iterations < max_iterations) {
+    ++rep.iterations;
+    if (insertSample(sampleFree(), false) != kNoNode) ++rep.added;
+  }
+  rep.micros = sw.elapsedMicros();
+  return rep;
+}
+
+GrowReport Planner::rebuild() {
+  tree_.clear();
+  orphans_.clear();
+  dyn_pruned_.clear();
+  dyn_roots_.clear();
+  goal_node_ = tree_.add(goal_, kMainTree);
+  tree_.setCost(goal_node_, 0.0);
+  global_epoch_ = static_cast<std::uint32_t>(map_.size());
+  tree_.setEpoch(goal_node_, global_epoch_);
+  ++counters_.rebuilds;
+  return grow(params_.iterations);
+}
+
+}  // namespace pecman::planner

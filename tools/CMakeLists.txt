@@ -1,0 +1,6 @@
+# Simulator, benchmarks and other tools.
+foreach(sub sim bench world motor-sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

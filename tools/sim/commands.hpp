@@ -1,0 +1,11 @@
+// pecman-sim subcommands. Each takes the full argv (options start at argv[2])
+// and returns the process exit status: 0 ok, 2 bad usage or input, 3 the
+// problem has no solution (e.g. unreachable goal), 1 anything else.
+#pragma once
+
+namespace pecman::tools {
+
+int cmdPlan(int argc, char** argv);
+int cmdSmartBench(int argc, char** argv);
+
+}  // namespace pecman::tools
