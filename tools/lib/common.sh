@@ -10,8 +10,13 @@ PECMAN_PACKAGES=(
   libompl-dev
   python3 python3-matplotlib
 )
-# Extra packages some commands add (e.g. cross, hil) register here.
-PECMAN_EXTRA_PACKAGES=()
+# Parts of the project add their own packages in tools/lib/packages.d/*.sh
+# (each appends to PECMAN_PACKAGES), so this file stays conflict-free.
+for _pkgfile in "$ROOT"/tools/lib/packages.d/*.sh; do
+  # shellcheck disable=SC1090
+  [ -f "$_pkgfile" ] && source "$_pkgfile"
+done
+unset _pkgfile
 
 log() { printf 'pecman: %s\n' "$*" >&2; }
 die() { printf 'pecman: error: %s\n' "$*" >&2; exit 1; }
@@ -37,7 +42,7 @@ pecman_install() {
     || die "apt-get install failed for: ${missing[*]}"
 }
 
-pecman_setup() { pecman_install "${PECMAN_PACKAGES[@]}" "${PECMAN_EXTRA_PACKAGES[@]}"; }
+pecman_setup() { pecman_install "${PECMAN_PACKAGES[@]}"; }
 
 # pecman_build PRESET: configure (once) and build build/PRESET.
 pecman_build() {
