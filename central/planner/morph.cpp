@@ -12,15 +12,20 @@ void Planner::computeZones(std::span<const Obstacle> obstacles, Vec2 robot, doub
   lrz_ = std::max(params_.min_lrz, params_.t_rh * std::max(0.0, robot_speed));
   for (const Obstacle& o : obstacles) {
     if (!core::isFinite(o.pos) || !core::isFinite(o.vel) || !std::isfinite(o.radius)) continue;
-    const double ohz = params_.t_oh * o.vel.norm() + std::max(0.0, o.radius) + params_.clearance;
+    const double body = std::max(0.0, o.radius) + params_.clearance;
+    const double ohz = params_.t_oh * o.vel.norm() + body;
     const double d = core::dist(robot, o.pos);
     if (d > lrz_ + ohz) continue;  // not in the critical pruning region
-    double eff = ohz;
-    // Robot inside the hazard zone: only the obstacle itself (plus clearance)
-    // counts, as in SMART; inside that too, let it move away.
-    if (d < eff) eff = std::max(0.0, o.radius) + params_.clearance;
-    if (d < eff) eff = std::max(0.0, d - 1e-3);
-    zones_.push_back(Zone{core::Circle{o.pos, eff}});
+    Zone z{core::Segment{o.pos, o.pos}, ohz};
+    if (d < ohz) {
+      // The robot is inside the OHZ disc. SMART then keeps only the obstacle
+      // body; we keep the body swept along the obstacle's velocity over t_oh
+      // (a capsule), so the robot is not steered into the obstacle's way.
+      z = Zone{core::Segment{o.pos, o.pos + params_.t_oh * o.vel}, body};
+      // Inside that too: let it move away.
+      if (z.contains(robot)) z.r = std::max(0.0, std::sqrt(core::pointSegmentDistance2(robot, z.axis)) - 1e-3);
+    }
+    zones_.push_back(z);
   }
 }
 
@@ -55,6 +60,7 @@ bool Planner::attachToBestParent(NodeId n) {
 
 int Planner::restoreDynamic() {
   int restored = 0;
+  std::vector<NodeId> seeds;
   const auto epoch = static_cast<std::uint32_t>(map_.size());
   std::size_t keep = 0;
   for (NodeId n : dyn_pruned_) {
@@ -76,8 +82,10 @@ int Planner::restoreDynamic() {
       tree_.setTreeId(n, kMainTree);
       tree_.setEpoch(n, epoch);
       ++restored;
+      seeds.push_back(n);
     } else if (attachToBestParent(n)) {
       ++restored;
+      seeds.push_back(n);
     } else {
       dyn_roots_.push_back(n);  // retry as a cut root
     }
@@ -97,6 +105,7 @@ int Planner::restoreDynamic() {
       tree_.setEpoch(c, epoch);
       tree_.propagateBelow(c);
       ++restored;
+      seeds.push_back(c);
       continue;
     }
     // Wait while an obstacle still blocks the old edge or sits on the old parent.
@@ -108,11 +117,13 @@ int Planner::restoreDynamic() {
     // a wall in between): any main-tree neighbour, else a static orphan.
     if (attachToBestParent(c)) {
       ++restored;
+      seeds.push_back(c);
     } else {
       orphans_.push_back(c);
     }
   }
   dyn_roots_.resize(keep);
+  pushImprovements(seeds);
   return restored;
 }
 
@@ -125,14 +136,12 @@ void Planner::cutDynamic(NodeId n) {
 
 void Planner::pruneZones(MorphReport& rep) {
   for (const Zone& z : zones_) {
-    const double m = z.circle.r + tree_.maxEdge();
     scratch_.clear();
-    tree_.forBox(core::Box{z.circle.c - Vec2(m, m), z.circle.c + Vec2(m, m)},
-                 [&](NodeId n) { scratch_.push_back(n); });
+    tree_.forBox(z.box(tree_.maxEdge()), [&](NodeId n) { scratch_.push_back(n); });
     for (NodeId n : scratch_) {
       if (tree_.treeId(n) == kPrunedTree || n == goal_node_) continue;
       const Vec2 p = tree_.pos(n);
-      if (core::dist(p, z.circle.c) < z.circle.r) {
+      if (z.contains(p)) {
         while (tree_.firstChild(n) != kNoNode) {
           const NodeId c = tree_.firstChild(n);
           cutDynamic(c);
@@ -150,7 +159,7 @@ void Planner::pruneZones(MorphReport& rep) {
       }
       const NodeId par = tree_.parent(n);
       if (par == kNoNode) continue;
-      if (core::pointSegmentDistance(z.circle.c, core::Segment{p, tree_.pos(par)}) < z.circle.r) {
+      if (z.hits(p, tree_.pos(par))) {
         cutDynamic(n);
         ++rep.edges_cut;
       }
@@ -186,6 +195,32 @@ void Planner::rewireCascade(NodeId root) {
     tree_.setCost(v, tree_.cost(best) + tree_.len(v));
     tree_.setEpoch(v, epoch);
     tree_.propagateBelow(v);
+  }
+}
+
+void Planner::pushImprovements(std::vector<NodeId>& seeds) {
+  // Restored nodes make routes cheap again: push the improvement outwards
+  // (a neighbour v gets u as parent if that lowers its cost), like the
+  // rewiring cascade but driven from the improved nodes. Bounded work.
+  const auto epoch = static_cast<std::uint32_t>(map_.size());
+  std::size_t budget = 20000;
+  for (std::size_t i = 0; i < seeds.size() && budget > 0; ++i, --budget) {
+    const NodeId u = seeds[i];
+    if (!tree_.alive(u) || !tree_.inMain(u)) continue;
+    const Vec2 pu = tree_.pos(u);
+    scratch_.clear();
+    tree_.forNear(pu, params_.step, [&](NodeId v, double) {
+      if (v != u && tree_.inMain(v) && v != tree_.parent(u)) scratch_.push_back(v);
+    });
+    for (NodeId v : scratch_) {
+      const double c = tree_.cost(u) + core::dist(pu, tree_.pos(v));
+      if (c >= tree_.cost(v) - 1e-9 || !segmentClear(pu, tree_.pos(v))) continue;
+      tree_.reparent(v, u);
+      tree_.setCost(v, tree_.cost(u) + tree_.len(v));
+      tree_.setEpoch(v, epoch);
+      tree_.propagateBelow(v);
+      seeds.push_back(v);
+    }
   }
 }
 

@@ -17,9 +17,8 @@ bool Planner::edgeStaticClear(NodeId child) {
 }
 
 bool Planner::segmentZonesClear(const Vec2& a, const Vec2& b) const {
-  const core::Segment s{a, b};
   for (const Zone& z : zones_) {
-    if (core::pointSegmentDistance(z.circle.c, s) < z.circle.r) return false;
+    if (z.hits(a, b)) return false;
   }
   return true;
 }

@@ -25,6 +25,7 @@
 // Pure: no threads, no IO, no clock reads except the optional clock.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -131,8 +132,20 @@ class Planner {
 
  private:
   enum class Extract : std::uint8_t { kOk, kNoAttach, kStaticBlocked, kDynamicBlocked };
+  /// A hazard zone: every point closer than `r` to the segment `axis`. The
+  /// OHZ disc has a zero-length axis; see computeZones for the other shapes.
   struct Zone {
-    core::Circle circle;  ///< effective radius (OHZ, shrunk if the robot is inside)
+    core::Segment axis;
+    double r = 0.0;
+    bool contains(const Vec2& p) const { return core::pointSegmentDistance2(p, axis) < r * r; }
+    bool hits(const Vec2& a, const Vec2& b) const {
+      return core::segmentsCloserThan(core::Segment{a, b}, axis, r);
+    }
+    core::Box box(double margin) const {
+      const double m = r + margin;
+      return core::Box{Vec2(std::min(axis.a.x(), axis.b.x()) - m, std::min(axis.a.y(), axis.b.y()) - m),
+                       Vec2(std::max(axis.a.x(), axis.b.x()) + m, std::max(axis.a.y(), axis.b.y()) + m)};
+    }
   };
 
   // grow.cpp
@@ -167,6 +180,7 @@ class Planner {
   bool hotNodeRepair(Vec2 robot, double max_radius);
   int fallbackSamples(Vec2 robot);
   void rewireCascade(NodeId root);
+  void pushImprovements(std::vector<NodeId>& seeds);
   bool attachToBestParent(NodeId n);
   void cutDynamic(NodeId n);
 
