@@ -2,6 +2,7 @@
 // hot-node reconnection, rewiring cascade, random-sample fallback, restore.
 #include <algorithm>
 #include <cmath>
+#include <queue>
 
 #include "central/planner/planner.hpp"
 
@@ -168,34 +169,85 @@ void Planner::pruneZones(MorphReport& rep) {
 }
 
 void Planner::rewireCascade(NodeId root) {
-  std::vector<NodeId> order;
-  order.push_back(root);
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    for (NodeId c = tree_.firstChild(order[i]); c != kNoNode; c = tree_.nextSibling(c)) {
-      order.push_back(c);
-    }
-  }
+  // After a reconnection the joined subtree hangs on one join edge. Visit it
+  // breadth-first from the join and give each node its cheapest valid parent
+  // (SMART's rewiring cascade). Costs are kept exact without re-propagating
+  // after every change: a visited node first refreshes its cost from its
+  // parent (visited before it), and only nodes whose cost is already exact
+  // (main-tree nodes outside the subtree, or visited ones) are candidate
+  // parents. SMART rewires the whole joined subtree; the walk stops after
+  // params.cascade_budget nodes, nearest the join first, and one final pass
+  // propagates the costs to the rest.
+  if (stamp_.size() < tree_.slotCount()) stamp_.resize(tree_.slotCount(), 0);
+  ++stamp_value_;
+  const std::uint32_t in_subtree = stamp_value_;
+  tree_.forSubtree(root, [&](NodeId n) { stamp_[n] = in_subtree; });
+  ++stamp_value_;
+  const std::uint32_t visited = stamp_value_;
   const auto epoch = static_cast<std::uint32_t>(map_.size());
-  for (NodeId v : order) {
-    if (!tree_.inMain(v) || v == goal_node_) continue;
-    const Vec2 pv = tree_.pos(v);
+  const auto budget = static_cast<std::size_t>(params_.cascade_budget);
+  std::vector<NodeId> queue{root};
+  for (std::size_t i = 0; i < queue.size() && i < budget; ++i) {
+    const NodeId v = queue[i];
     const NodeId cur = tree_.parent(v);
+    if (v != root) tree_.setCost(v, tree_.cost(cur) + tree_.len(v));
+    stamp_[v] = visited;
+    const Vec2 pv = tree_.pos(v);
     NodeId best = kNoNode;
     double best_cost = tree_.cost(v) - 1e-9;
     tree_.forNear(pv, params_.step, [&](NodeId b, double d2) {
-      if (b == cur || b == v || !tree_.inMain(b)) return;
+      if (b == cur || b == v || !tree_.inMain(b) || stamp_[b] == in_subtree) return;
       const double c = tree_.cost(b) + std::sqrt(d2);
       if (c < best_cost && segmentClear(pv, tree_.pos(b))) {
         best_cost = c;
         best = b;
       }
     });
-    if (best == kNoNode) continue;
-    tree_.reparent(v, best);
-    tree_.setCost(v, tree_.cost(best) + tree_.len(v));
-    tree_.setEpoch(v, epoch);
-    tree_.propagateBelow(v);
+    if (best != kNoNode) {
+      tree_.reparent(v, best);
+      tree_.setCost(v, tree_.cost(best) + tree_.len(v));
+      tree_.setEpoch(v, epoch);
+    }
+    for (NodeId c = tree_.firstChild(v); c != kNoNode; c = tree_.nextSibling(c)) queue.push_back(c);
   }
+  // Every node of the old subtree now hangs, through visited nodes, under
+  // the join or under a node moved onto an outside main-tree parent:
+  // propagating from those makes every cost exact in one pass.
+  tree_.propagateBelow(root);
+  for (std::size_t i = 1; i < queue.size() && i < budget; ++i) {
+    const NodeId v = queue[i];
+    const NodeId par = tree_.parent(v);
+    if (stamp_[par] != visited && stamp_[par] != in_subtree) tree_.propagateBelow(v);
+  }
+}
+
+bool Planner::improveParent(NodeId v) {
+  if (!tree_.alive(v) || !tree_.inMain(v) || v == goal_node_) return false;
+  const Vec2 pv = tree_.pos(v);
+  const NodeId cur = tree_.parent(v);
+  NodeId best = kNoNode;
+  double best_cost = tree_.cost(v) - 1e-9;
+  tree_.forNear(pv, params_.step, [&](NodeId b, double d2) {
+    if (b == cur || b == v || !tree_.inMain(b)) return;
+    const double c = tree_.cost(b) + std::sqrt(d2);
+    if (c < best_cost && segmentClear(pv, tree_.pos(b))) {
+      best_cost = c;
+      best = b;
+    }
+  });
+  if (best == kNoNode) return false;
+  tree_.reparent(v, best);
+  tree_.setCost(v, tree_.cost(best) + tree_.len(v));
+  tree_.setEpoch(v, static_cast<std::uint32_t>(map_.size()));
+  tree_.propagateBelow(v);
+  return true;
+}
+
+void Planner::improvePath() {
+  // After a repair the robot's path often runs through a subtree that was
+  // just re-rooted: let each of its nodes, from the goal end towards the
+  // robot, take a cheaper parent if one is free. Costs stay exact.
+  for (auto it = path_.nodes.rbegin(); it != path_.nodes.rend(); ++it) improveParent(*it);
 }
 
 void Planner::pushImprovements(std::vector<NodeId>& seeds) {
@@ -224,8 +276,24 @@ void Planner::pushImprovements(std::vector<NodeId>& seeds) {
   }
 }
 
-bool Planner::hotNodeRepair(Vec2 robot, double max_radius) {
-  // Subtrees the robot can reach directly.
+bool Planner::joinRobotSubtree(Vec2 robot, NodeId a, NodeId b) {
+  // Re-root a's subtree at a, hang it on main-tree node b, then rewire.
+  tree_.rerootAndLink(a, b);
+  tree_.setCost(a, tree_.cost(b) + tree_.len(a));
+  tree_.setTreeId(a, kMainTree);
+  tree_.setEpoch(a, static_cast<std::uint32_t>(map_.size()));
+  tree_.propagateBelow(a);
+  rewireCascade(a);
+  (void)robot;
+  return true;
+}
+
+bool Planner::hotNodeRings(Vec2 robot, Vec2 centre, double max_radius) {
+  // SMART's hot-spot search: growing rings (the LSR) around `centre`, where
+  // the path was found blocked (the robot if unknown). A hot node pair is
+  // (a in a subtree the robot can reach directly, b on the main tree) closer
+  // than the step with a free edge; the first ring that has any wins and the
+  // SMART utility U = 1 / (|x_r - a| + g(b) + |a b|) picks the pair.
   const double rc = robotClearance(robot);
   std::vector<std::int32_t> ids;
   tree_.forNear(robot, 2.0 * params_.attachRadius(), [&](NodeId n, double) {
@@ -235,41 +303,130 @@ bool Planner::hotNodeRepair(Vec2 robot, double max_radius) {
     if (map_.segmentClear(robot, p, rc) && segmentZonesClear(robot, p)) ids.push_back(id);
   });
   if (ids.empty()) return false;
-  const auto epoch = static_cast<std::uint32_t>(map_.size());
+  double inner = -1.0;
   for (double r = 2.0 * params_.step;; r *= 2.0) {
     r = std::min(r, max_radius);
     scratch_.clear();
-    tree_.forNear(robot, r, [&](NodeId n, double) {
-      if (std::find(ids.begin(), ids.end(), tree_.treeId(n)) != ids.end()) scratch_.push_back(n);
+    const double inner2 = inner < 0.0 ? -1.0 : inner * inner;
+    tree_.forNear(centre, r, [&](NodeId n, double d2) {
+      if (d2 > inner2 && std::find(ids.begin(), ids.end(), tree_.treeId(n)) != ids.end()) {
+        scratch_.push_back(n);
+      }
     });
-    double best_u = 0.0, best_key = kInf;
+    double best_u = 0.0;
     NodeId best_a = kNoNode, best_b = kNoNode;
     for (NodeId a : scratch_) {
       const Vec2 pa = tree_.pos(a);
       const double to_robot = core::dist(pa, robot);
       tree_.forNear(pa, params_.step, [&](NodeId b, double d2) {
         if (!tree_.inMain(b)) return;
-        const double key = tree_.cost(b) + std::sqrt(d2);
-        const double u = 1.0 / (to_robot + key + 1e-9);  // SMART utility
+        const double u = 1.0 / (to_robot + tree_.cost(b) + std::sqrt(d2) + 1e-9);
         if (u > best_u && segmentClear(pa, tree_.pos(b))) {
           best_u = u;
-          best_key = key;
           best_a = a;
           best_b = b;
         }
       });
     }
-    if (best_a != kNoNode) {
-      tree_.rerootAndLink(best_a, best_b);
-      tree_.setCost(best_a, best_key);
-      tree_.setTreeId(best_a, kMainTree);
-      tree_.setEpoch(best_a, epoch);
-      tree_.propagateBelow(best_a);
-      rewireCascade(best_a);
-      return true;
-    }
+    if (best_a != kNoNode) return joinRobotSubtree(robot, best_a, best_b);
     if (r >= max_radius) return false;
+    inner = r;
   }
+}
+
+bool Planner::hotNodeRepair(Vec2 robot, Vec2 centre, double max_radius) {
+  // 1. Direct joins near where the path broke (the common case).
+  if (hotNodeRings(robot, centre, std::min(max_radius, 4.0 * params_.attachRadius()))) return true;
+  // 2. The robot's subtrees may touch the main tree only through other
+  // disjoint subtrees (a room whose door region was cut off too): (cut by walls or hazard zones).
+  // Hot-node search as a best-first search from the robot: inside a subtree
+  // it moves along tree edges (known valid), and at every node it looks for
+  // hot nodes — neighbours within the step in another subtree (a hop) or on
+  // the main tree (a join) — with a free edge. A join through main-tree node
+  // b costs d(robot ~> a) + |a b| + g(b): the reciprocal of the SMART utility
+  // U = 1 / (|x_r - p| + g(p)). Search order is A* on that cost with the
+  // admissible estimate |a - goal|, so the best join is found without
+  // visiting every disjoint node. max_radius is the LSR (on the search
+  // distance). The chain of subtrees to the best join is then merged into
+  // the main tree (re-rooting each at its hop node) and the rewiring cascade
+  // runs over the joined part.
+  const double rc = robotClearance(robot);
+  const std::size_t slots = tree_.slotCount();
+  if (search_dist_.size() < slots) {
+    search_dist_.resize(slots);
+    search_from_.resize(slots);
+  }
+  if (stamp_.size() < slots) stamp_.resize(slots, 0);
+  const std::uint32_t seen = ++stamp_value_;
+  using Item = std::pair<double, NodeId>;  // (f = d + |a - goal|, node)
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  auto relax = [&](NodeId v, NodeId from, double d) {
+    if (stamp_[v] == seen && search_dist_[v] <= d) return;
+    stamp_[v] = seen;
+    search_dist_[v] = d;
+    search_from_[v] = from;
+    open.push({d + core::dist(tree_.pos(v), goal_), v});
+  };
+  tree_.forNear(robot, 2.0 * params_.attachRadius(), [&](NodeId n, double d2) {
+    if (tree_.treeId(n) <= 0) return;
+    const Vec2 p = tree_.pos(n);
+    if (map_.segmentClear(robot, p, rc) && segmentZonesClear(robot, p)) relax(n, kNoNode, std::sqrt(d2));
+  });
+  double best = kInf;
+  NodeId best_a = kNoNode, best_b = kNoNode;
+  std::size_t expansions = 0;
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    if (f >= best) break;
+    const double du = search_dist_[u];
+    if (f > du + core::dist(tree_.pos(u), goal_) + 1e-12) continue;  // stale entry
+    if (du > max_radius) continue;
+    ++expansions;
+    const Vec2 pu = tree_.pos(u);
+    // Along the subtree's own (valid) edges.
+    if (tree_.parent(u) != kNoNode) relax(tree_.parent(u), u, du + tree_.len(u));
+    for (NodeId c = tree_.firstChild(u); c != kNoNode; c = tree_.nextSibling(c)) {
+      relax(c, u, du + tree_.len(c));
+    }
+    // Hot nodes: other subtrees and the main tree.
+    const std::int32_t own = tree_.treeId(u);
+    tree_.forNear(pu, params_.step, [&](NodeId b, double d2) {
+      const std::int32_t id = tree_.treeId(b);
+      if (id == own || id == kPrunedTree) return;
+      const double d = std::sqrt(d2);
+      if (id == kMainTree) {
+        const double total = du + d + tree_.cost(b);
+        if (total < best && segmentClear(pu, tree_.pos(b))) {
+          best = total;
+          best_a = u;
+          best_b = b;
+        }
+      } else if ((stamp_[b] != seen || search_dist_[b] > du + d) && segmentClear(pu, tree_.pos(b))) {
+        relax(b, u, du + d);
+      }
+    });
+  }
+  last_hot_expansions_ = expansions;
+  if (best_a == kNoNode) return false;
+  // Merge the chain robot ~> best_a into the main tree, main end first.
+  const auto epoch = static_cast<std::uint32_t>(map_.size());
+  NodeId join = best_a, onto = best_b;
+  NodeId first_joined = kNoNode;
+  while (join != kNoNode) {
+    if (!tree_.inMain(join)) {
+      tree_.rerootAndLink(join, onto);
+      tree_.setCost(join, tree_.cost(onto) + tree_.len(join));
+      tree_.setTreeId(join, kMainTree);
+      tree_.setEpoch(join, epoch);
+      tree_.propagateBelow(join);
+      if (first_joined == kNoNode) first_joined = join;
+    }
+    onto = join;
+    join = search_from_[join];
+  }
+  rewireCascade(first_joined);
+  return true;
 }
 
 int Planner::fallbackSamples(Vec2 robot) {
@@ -315,6 +472,7 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
   core::Stopwatch sw(clock_);
   MorphReport rep;
   robot_ = robot;
+  block_point_ = robot;
   computeZones(obstacles, robot, robot_speed);
   rep.cpr = static_cast<int>(zones_.size());
   rep.restored = restoreDynamic();
@@ -322,9 +480,15 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
   bool pruned = false, hot = false, sampled = false, static_done = false, rebuilt = false;
   RepairReport srep;
   Extract e = Extract::kNoAttach;
+  bool improved = false;
   for (int guard = 0; guard < 12; ++guard) {
     e = extract(robot, path_);
-    if (e == Extract::kOk) break;
+    if (e == Extract::kOk) {
+      if (improved || !(hot || sampled)) break;
+      improved = true;  // the path runs through a freshly joined subtree
+      improvePath();
+      continue;
+    }
     if (e == Extract::kStaticBlocked) {
       ++rep.static_repairs;
       if (!static_done) {
@@ -345,7 +509,8 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
       pruneZones(rep);
     } else if (!hot) {
       hot = true;
-      if (hotNodeRepair(robot, params_.lsr_dynamic)) ++rep.reconnections;
+      const Vec2 centre = core::dist(block_point_, robot) <= params_.lsr_dynamic ? block_point_ : robot;
+      if (hotNodeRepair(robot, centre, params_.lsr_dynamic)) ++rep.reconnections;
     } else if (!sampled) {
       sampled = true;
       rep.samples = fallbackSamples(robot);

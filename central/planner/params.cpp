@@ -45,7 +45,7 @@ core::Result<void> Params::validate() const {
   if (fallback_samples < 0) return bad("fallback_samples", "must be >= 0");
   if (!positive(lsr_static)) return bad("lsr_static", "must be > 0 metres");
   if (!nonNegative(swift_radius)) return bad("swift_radius", "must be >= 0 metres");
-  if (hot_candidates < 1) return bad("hot_candidates", "must be >= 1");
+  if (cascade_budget < 0) return bad("cascade_budget", "must be >= 0");
   return {};
 }
 

@@ -42,7 +42,7 @@ struct Params {
   Strategy strategy = Strategy::kLazyEager;
   double lsr_static = 80.0;     ///< hot-node search radius for static repair [m]
   double swift_radius = 10.0;   ///< Swift scans edges within this distance of the path [m]
-  int hot_candidates = 8;       ///< hot-node pairs examined per subtree before choosing
+  int cascade_budget = 256;     ///< nodes the rewiring cascade visits after a reconnection
 
   /// Empty if valid, else a message naming the first bad field.
   core::Result<void> validate() const;

@@ -72,12 +72,16 @@ Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child) 
         p.points.push_back(tree_.pos(n));
         const NodeId par = tree_.parent(n);
         if (par == kNoNode) break;
-        if (static_block == kNoNode && !edgeStaticClear(n)) static_block = n;
+        if (static_block == kNoNode && !edgeStaticClear(n)) {
+          static_block = n;
+          block_point_ = tree_.pos(n);
+        }
         if (dyn_ok && !zones_.empty()) {
           const core::Segment e{tree_.pos(n), tree_.pos(par)};
           if (core::pointSegmentDistance(robot, e) <= lrz_ &&
               !segmentZonesClear(e.a, e.b)) {
             dyn_ok = false;
+            block_point_ = tree_.pos(n);
           }
         }
         n = par;

@@ -177,9 +177,13 @@ class Planner {
   void computeZones(std::span<const Obstacle> obstacles, Vec2 robot, double robot_speed);
   int restoreDynamic();
   void pruneZones(MorphReport& rep);
-  bool hotNodeRepair(Vec2 robot, double max_radius);
+  bool hotNodeRepair(Vec2 robot, Vec2 centre, double max_radius);
+  bool hotNodeRings(Vec2 robot, Vec2 centre, double max_radius);
+  bool joinRobotSubtree(Vec2 robot, NodeId a, NodeId b);
   int fallbackSamples(Vec2 robot);
   void rewireCascade(NodeId root);
+  bool improveParent(NodeId v);
+  void improvePath();
   void pushImprovements(std::vector<NodeId>& seeds);
   bool attachToBestParent(NodeId n);
   void cutDynamic(NodeId n);
@@ -199,6 +203,7 @@ class Planner {
   std::vector<Zone> zones_;
   double lrz_ = 0.0;
   Vec2 robot_{0.0, 0.0};
+  Vec2 block_point_{0.0, 0.0};     // where the last extraction met an invalid edge
   bool rebuild_futile_ = false;   // last forced rebuild found no path; wait for new walls
 
   std::vector<NodeId> orphans_;    // static cut roots awaiting reconnection
@@ -213,6 +218,9 @@ class Planner {
   std::vector<Candidate> cand_;
   std::vector<NodeId> scratch_;
   std::vector<NodeId> near_ids_;
+  std::vector<double> search_dist_;   // hot-node search scratch, valid where stamp_ matches
+  std::vector<NodeId> search_from_;
+  std::size_t last_hot_expansions_ = 0;
   std::vector<double> near_d2_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t stamp_value_ = 0;

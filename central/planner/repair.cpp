@@ -95,58 +95,20 @@ void Planner::scanNearPath(const Path& path, RepairReport& rep) {
 }
 
 void Planner::reconnectOrphans(Vec2 robot, RepairReport& rep) {
+  // Cheap local repair: every subtree cut off by the new walls tries its best
+  // main-tree neighbour (one near query per cut). Subtrees that find none
+  // stay disjoint; the robot's own subtree, if it is one of them, is joined
+  // by the hot-node search (robot-centred, as SMART does) when the path is
+  // extracted. Subtrees beyond the LSR are left for later.
   std::vector<NodeId> pending;
   pending.swap(orphans_);
-  const auto epoch = static_cast<std::uint32_t>(map_.size());
   for (NodeId o : pending) {
     if (!tree_.alive(o) || tree_.parent(o) != kNoNode || tree_.treeId(o) <= 0) continue;
-    // Breadth-first over the subtree from its cut root (nearest the wall
-    // first); hot-node pairs (a in subtree, b in main tree) within the LSR.
-    scratch_.clear();
-    scratch_.push_back(o);
-    double best_u = 0.0, best_key = kInf;
-    NodeId best_a = kNoNode, best_b = kNoNode;
-    int found = 0;
-    for (std::size_t i = 0; i < scratch_.size() && found < params_.hot_candidates; ++i) {
-      const NodeId a = scratch_[i];
-      for (NodeId c = tree_.firstChild(a); c != kNoNode; c = tree_.nextSibling(c)) {
-        scratch_.push_back(c);
-      }
-      const Vec2 pa = tree_.pos(a);
-      const double to_robot = core::dist(pa, robot);
-      if (to_robot > params_.lsr_static) continue;
-      cand_.clear();
-      tree_.forNear(pa, params_.step, [&](NodeId b, double d2) {
-        if (tree_.inMain(b)) {
-          const double d = std::sqrt(d2);
-          cand_.push_back({tree_.cost(b) + d, b, d});
-        }
-      });
-      std::sort(cand_.begin(), cand_.end(),
-                [](const Candidate& x, const Candidate& y) { return x.key < y.key; });
-      for (const Candidate& c : cand_) {
-        const double u = 1.0 / (to_robot + c.key + 1e-9);
-        if (u <= best_u) break;
-        if (!segmentClear(pa, tree_.pos(c.node))) continue;
-        best_u = u;
-        best_key = c.key;
-        best_a = a;
-        best_b = c.node;
-        ++found;
-        break;
-      }
+    if (core::dist(tree_.pos(o), robot) <= params_.lsr_static && attachToBestParent(o)) {
+      ++rep.reconnections;
+    } else {
+      orphans_.push_back(o);
     }
-    if (best_a == kNoNode) {
-      orphans_.push_back(o);  // try again after the next repair
-      continue;
-    }
-    tree_.rerootAndLink(best_a, best_b);
-    tree_.setCost(best_a, best_key);
-    tree_.setTreeId(best_a, kMainTree);
-    tree_.setEpoch(best_a, epoch);
-    tree_.propagateBelow(best_a);
-    ++rep.reconnections;
-    rewireCascade(best_a);
   }
 }
 
@@ -186,6 +148,7 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
   if (rep.new_walls == 0) return rep;
   robot_ = robot;
   rebuild_futile_ = false;
+  block_point_ = robot;
 
   Path probe;
   switch (params_.strategy) {
@@ -195,6 +158,7 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
       break;
     case Strategy::kEager:
       ++counters_.static_repairs;
+      rep.path_blocked = extract(robot, probe) != Extract::kOk;  // also finds where
       scanAllPending(rep);
       reconnectOrphans(robot, rep);
       break;
@@ -215,8 +179,10 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
   // The path must now be valid. Lazily left invalid edges that the
   // strategy's repair could not reach force a full rebuild.
   Extract e = extract(robot, path_);
-  if (e == Extract::kNoAttach && hotNodeRepair(robot, params_.lsr_static)) {
+  bool joined = false;
+  if (e == Extract::kNoAttach && hotNodeRepair(robot, block_point_, params_.lsr_static)) {
     ++rep.reconnections;
+    joined = true;
     e = extract(robot, path_);
   }
   if (e == Extract::kStaticBlocked || e == Extract::kNoAttach) {
@@ -224,6 +190,10 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
     rep.rebuild = true;
     e = extract(robot, path_);
     if (e != Extract::kOk && e != Extract::kDynamicBlocked) rebuild_futile_ = true;
+  }
+  if (e == Extract::kOk && joined) {
+    improvePath();
+    e = extract(robot, path_);
   }
   rep.path_found = (e == Extract::kOk);
   if (!rep.path_found) path_ = Path{};

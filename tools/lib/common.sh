@@ -7,7 +7,7 @@ PECMAN_PACKAGES=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev libyaml-cpp-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools libconcurrentqueue-dev
-  libompl-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-matplotlib
 )
 # Parts of the project add their own packages in tools/lib/packages.d/*.sh
@@ -37,8 +37,10 @@ pecman_install() {
   [ ${#missing[@]} -eq 0 ] && return 0
   log "installing Debian packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
-  as_root apt-get update -qq || die "apt-get update failed"
-  as_root apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null \
+  # Wait for another apt/dpkg run instead of failing on its lock.
+  local lock=(-o DPkg::Lock::Timeout=900)
+  as_root apt-get "${lock[@]}" update -qq || die "apt-get update failed"
+  as_root apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null \
     || die "apt-get install failed for: ${missing[*]}"
 }
 
