@@ -1,0 +1,120 @@
+#include "onboard/core/control_core.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace pecman::onboard {
+
+core::Result<void> ControlParams::validate() const {
+  if (!std::isfinite(rate_hz) || rate_hz < 1.0 || rate_hz > 1000.0) {
+    return core::makeError("control.rate_hz = " + std::to_string(rate_hz) +
+                           ": expected 1..1000 [Hz]");
+  }
+  for (auto r : {follower.validate(), supervisor.validate(), limiter.validate(), drive.validate(),
+                 stop_zone.validate(), motor.validate()}) {
+    if (!r) return r;
+  }
+  if (!std::isfinite(lidar_mount.x) || !std::isfinite(lidar_mount.y) ||
+      !std::isfinite(lidar_mount.yaw)) {
+    return core::makeError("control.lidar_mount: expected a finite pose");
+  }
+  return {};
+}
+
+ControlCore::ControlCore(const ControlParams& p)
+    : p_(p), follower_(p.follower), supervisor_(p.supervisor), limiter_(p.limiter), link_(p.motor) {
+  in_.plan_required = true;
+}
+
+core::Result<void> ControlCore::onPlan(double t, std::span<const core::Vec2> path) {
+  auto r = follower_.setPath(path);
+  if (r) in_.plan_t = t;  // a rejected plan does not count as fresh
+  return r;
+}
+
+void ControlCore::onPose(double t, const core::Pose2& pose) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) return;
+  pose_ = pose;
+  in_.pose_t = t;
+}
+
+void ControlCore::onCentralHeartbeat(double t) { in_.central_t = t; }
+
+void ControlCore::onCoord(double, const core::CoordCommand& cmd) { coord_ = cmd; }
+
+void ControlCore::onScan(double, const core::LaserScan& scan) {
+  scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, limiter_.current().v, p_.stop_zone) >=
+                  p_.stop_zone.min_points;
+}
+
+void ControlCore::onObstacles(double, std::span<const core::TrackedObstacle> obstacles) {
+  obstacle_in_zone_ = obstacleInStopZone(obstacles, pose_, limiter_.current().v, p_.stop_zone);
+}
+
+void ControlCore::onCanFrame(double t, const can::CanFrame& f) {
+  if (p_.motor.profile == can::Profile::kNative) {
+    // An EStop frame from another node (a button, a safety PLC) is external.
+    if (const auto m = can::native::decodeEStop(f); m && m->source_node != can::native::kHostNode) {
+      external_can_ = m->active;
+      return;
+    }
+  }
+  link_.onFrame(t, f);
+}
+
+void ControlCore::setBusState(bool down, bool bus_off) {
+  in_.bus_down = down;
+  in_.bus_off = bus_off;
+}
+
+void ControlCore::setExternalEStop(bool active) { external_ = active; }
+
+SupervisorInputs ControlCore::inputs() const {
+  SupervisorInputs in = in_;
+  const auto mode = coord_.mode;
+  in.plan_required = mode == core::CoordMode::kFollow || mode == core::CoordMode::kKing;
+  in.obstacle_in_zone = obstacle_in_zone_;
+  in.scan_in_zone = scan_in_zone_;
+  in.motor_t = link_.feedback().heartbeat_t;
+  in.motor_fault = link_.feedback().fault;
+  in.external = external_ || external_can_;
+  return in;
+}
+
+std::uint32_t ControlCore::requestReset(double t) {
+  // The reset frames clear controller faults; judge the reset without the
+  // fault (it returns with the next heartbeat if it persists).
+  SupervisorInputs in = inputs();
+  in.motor_fault = false;
+  const std::uint32_t blocking = supervisor_.reset(t, in);
+  if (blocking == 0 && pending_ == 0) {
+    pending_ = link_.resetFrames(std::span<can::CanFrame>(frames_).first(MotorLink::kMaxFrames));
+  }
+  return blocking;
+}
+
+const TickOutput& ControlCore::step(double t) {
+  const double nominal = 1.0 / p_.rate_hz;
+  double dt = std::isfinite(last_step_t_) ? t - last_step_t_ : nominal;
+  if (!(dt > 0.0) || dt > 10.0 * nominal) dt = nominal;
+  last_step_t_ = t;
+
+  out_.estop = supervisor_.step(t, inputs());
+  out_.follow = follower_.step(pose_, limiter_.current().v, coord_);
+  if (out_.estop.active) {
+    limiter_.stopNow();
+    out_.cmd = core::Twist2{};
+  } else {
+    out_.cmd = limiter_.step(out_.follow.cmd, dt);
+  }
+  out_.wheels = toWheels(out_.cmd, p_.drive);
+  // frames_[0, pending_) may hold reset frames queued by requestReset().
+  std::size_t n = pending_;
+  pending_ = 0;
+  n += link_.commandFrames(t, out_.wheels, out_.estop.active, out_.estop.reasons,
+                           std::span<can::CanFrame>(frames_).subspan(n));
+  out_.frames = std::span<const can::CanFrame>(frames_.data(), n);
+  return out_;
+}
+
+}  // namespace pecman::onboard

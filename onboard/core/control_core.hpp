@@ -1,0 +1,101 @@
+// ControlCore: one tick of the onboard control loop, as a pure object.
+//
+//   pose -> PathFollower -> EStopSupervisor -> VelocityLimiter -> toWheels
+//        -> MotorLink -> CAN frames
+//
+// The onboard app owns one ControlCore in its control-loop thread (default
+// 50 Hz). All on*() inputs and step() must be called from that thread
+// (other threads hand data over through queues, e.g. SpscRing for CAN
+// frames). After construction nothing allocates: the path buffer and the
+// frame buffer have fixed capacities (onPlan rejects longer paths). Time t
+// [s] is passed in (any monotonic clock, the same for all calls).
+//
+// E-stop: when the supervisor is active the limiter is bypassed (stopNow)
+// and the frames of this very tick command zero velocity (for the native
+// profile the highest-priority EStop frame comes first).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "onboard/core/estop_supervisor.hpp"
+#include "onboard/core/motor_link.hpp"
+#include "onboard/core/path_follower.hpp"
+#include "onboard/core/stop_zone.hpp"
+#include "onboard/core/velocity_limiter.hpp"
+#include "shared/core/sensor_types.hpp"
+
+namespace pecman::onboard {
+
+struct ControlParams {
+  double rate_hz = 50.0;
+  FollowerParams follower;
+  SupervisorParams supervisor;
+  LimiterParams limiter;
+  DiffDriveParams drive;
+  StopZoneParams stop_zone;
+  MotorLinkParams motor;
+  core::Pose2 lidar_mount;  ///< LiDAR pose in the base frame
+  /// Validates every part; the message names the failing field.
+  core::Result<void> validate() const;
+};
+
+struct TickOutput {
+  std::span<const can::CanFrame> frames;  ///< valid until the next step()/requestReset()
+  EStopState estop;
+  FollowOutput follow;
+  core::Twist2 cmd;     ///< after limits (what the wheels get)
+  WheelSpeeds wheels;   ///< [rad/s]
+};
+
+class ControlCore {
+ public:
+  static constexpr std::size_t kMaxFrames = 2 * MotorLink::kMaxFrames;
+
+  explicit ControlCore(const ControlParams& p);
+
+  core::Result<void> onPlan(double t, std::span<const core::Vec2> path);
+  void onPose(double t, const core::Pose2& pose);
+  void onCentralHeartbeat(double t);
+  void onCoord(double t, const core::CoordCommand& cmd);
+  /// Computes the stop-zone flag for this scan (O(beams)).
+  void onScan(double t, const core::LaserScan& scan);
+  /// Computes the obstacle flag with the latest pose (O(obstacles)).
+  void onObstacles(double t, std::span<const core::TrackedObstacle> obstacles);
+  void onCanFrame(double t, const can::CanFrame& f);
+  /// From the CAN driver: interface down (ENETDOWN) / controller bus-off.
+  void setBusState(bool down, bool bus_off);
+  void setExternalEStop(bool active);
+
+  /// Operator reset: clears the latch if nothing is wrong now; returns the
+  /// blocking reasons (0 = cleared). The release/clear-fault frames go out
+  /// with the next step().
+  std::uint32_t requestReset(double t);
+
+  const TickOutput& step(double t);
+  const TickOutput& last() const { return out_; }
+  const MotorFeedback& motor() const { return link_.feedback(); }
+
+ private:
+  SupervisorInputs inputs() const;
+
+  ControlParams p_;
+  PathFollower follower_;
+  EStopSupervisor supervisor_;
+  VelocityLimiter limiter_;
+  MotorLink link_;
+  core::Pose2 pose_;
+  core::CoordCommand coord_;
+  SupervisorInputs in_;
+  double last_step_t_ = kNever;
+  bool scan_in_zone_ = false;
+  bool obstacle_in_zone_ = false;
+  bool external_can_ = false;
+  bool external_ = false;
+  std::size_t pending_ = 0;  // reset frames waiting for the next step
+  std::array<can::CanFrame, kMaxFrames> frames_{};
+  TickOutput out_;
+};
+
+}  // namespace pecman::onboard

@@ -1,0 +1,149 @@
+#include "onboard/core/estop_supervisor.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace pecman::onboard {
+namespace {
+
+// Stale if never seen, older than the timeout, or in the future by more than
+// the timeout (a clock jump must not hide a dead source).
+bool stale(double t, double stamp, double timeout) {
+  if (!std::isfinite(stamp)) return true;
+  const double age = t - stamp;
+  return !(age <= timeout) || age < -timeout;
+}
+
+std::uint32_t lowestBit(std::uint32_t m) { return m & (~m + 1); }
+
+}  // namespace
+
+const char* reasonName(std::uint32_t reasons) {
+  switch (lowestBit(reasons)) {
+    case kReasonNone: return "none";
+    case kReasonPlanStale: return "plan stale";
+    case kReasonCentralLost: return "central heartbeat lost";
+    case kReasonPoseStale: return "pose stale";
+    case kReasonObstacleInZone: return "obstacle in stop zone";
+    case kReasonScanInZone: return "scan points in stop zone";
+    case kReasonMotorLost: return "motor controller heartbeat lost";
+    case kReasonMotorFault: return "motor controller fault";
+    case kReasonBusDown: return "CAN bus down";
+    case kReasonBusOff: return "CAN bus-off";
+    case kReasonExternal: return "external e-stop";
+    default: return "unknown";
+  }
+}
+
+core::Result<void> SupervisorParams::validate() const {
+  const struct {
+    const char* name;
+    double v;
+  } timeouts[] = {{"plan_timeout", plan_timeout},
+                  {"central_timeout", central_timeout},
+                  {"pose_timeout", pose_timeout},
+                  {"motor_timeout", motor_timeout}};
+  for (const auto& f : timeouts) {
+    if (!std::isfinite(f.v) || f.v <= 0.0) {
+      return core::makeError(std::string("supervisor.") + f.name + " = " + std::to_string(f.v) +
+                             ": expected a finite timeout > 0 [s]");
+    }
+  }
+  if ((enabled & ~static_cast<std::uint32_t>(kReasonAll)) != 0) {
+    return core::makeError("supervisor.enabled = " + std::to_string(enabled) +
+                           ": expected a mask of EStopReason bits (<= " +
+                           std::to_string(kReasonAll) + ")");
+  }
+  return {};
+}
+
+EStopSupervisor::EStopSupervisor(const SupervisorParams& p) : p_(p) {
+  std::snprintf(state_.text.data(), state_.text.size(), "waiting for inputs");
+}
+
+std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) const {
+  std::uint32_t r = 0;
+  if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
+  if (stale(t, in.central_t, p_.central_timeout)) r |= kReasonCentralLost;
+  if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
+  if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
+  if (in.scan_in_zone) r |= kReasonScanInZone;
+  if (stale(t, in.motor_t, p_.motor_timeout)) r |= kReasonMotorLost;
+  if (in.motor_fault) r |= kReasonMotorFault;
+  if (in.bus_down) r |= kReasonBusDown;
+  if (in.bus_off) r |= kReasonBusOff;
+  if (in.external) r |= kReasonExternal;
+  return r & p_.enabled;
+}
+
+const EStopState& EStopSupervisor::step(double t, const SupervisorInputs& in) {
+  const std::uint32_t now = evaluate(t, in);
+  const std::uint32_t before_reasons = state_.reasons;
+  const bool before_active = state_.active;
+  state_.current = now;
+  if (!armed_) {
+    state_.reasons = now;
+    state_.active = now != 0;
+    if (now == 0) armed_ = true;
+  } else if (state_.latched) {
+    state_.reasons |= now;
+  } else if (now != 0) {
+    state_.latched = true;
+    state_.active = true;
+    state_.reasons = now;
+    state_.first_reason = lowestBit(now);
+    state_.since = t;
+  }
+  if (state_.reasons != before_reasons || state_.active != before_active) writeText(t, in);
+  return state_;
+}
+
+std::uint32_t EStopSupervisor::reset(double t, const SupervisorInputs& in) {
+  const std::uint32_t now = evaluate(t, in);
+  if (!state_.latched) return 0;
+  if (now != 0) return now;
+  state_.latched = false;
+  state_.active = false;
+  state_.reasons = 0;
+  state_.current = 0;
+  state_.first_reason = 0;
+  state_.since = kNever;
+  writeText(t, in);
+  return 0;
+}
+
+void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
+  char* buf = state_.text.data();
+  const std::size_t n = state_.text.size();
+  if (!state_.active) {
+    std::snprintf(buf, n, "ok");
+    return;
+  }
+  if (!state_.latched) {
+    std::snprintf(buf, n, "waiting for inputs: %s (mask 0x%03x)", reasonName(state_.reasons),
+                  state_.reasons);
+    return;
+  }
+  // Age of the first reason's source, where it has one.
+  double age = -1.0, limit = -1.0;
+  switch (state_.first_reason) {
+    case kReasonPlanStale: age = t - in.plan_t; limit = p_.plan_timeout; break;
+    case kReasonCentralLost: age = t - in.central_t; limit = p_.central_timeout; break;
+    case kReasonPoseStale: age = t - in.pose_t; limit = p_.pose_timeout; break;
+    case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_timeout; break;
+    default: break;
+  }
+  if (limit > 0.0 && std::isfinite(age)) {
+    std::snprintf(buf, n, "e-stop at t=%.3f: %s (%.3f s > %.3f s); reasons 0x%03x", state_.since,
+                  reasonName(state_.first_reason), age, limit, state_.reasons);
+  } else if (limit > 0.0) {
+    std::snprintf(buf, n, "e-stop at t=%.3f: %s (never received); reasons 0x%03x", state_.since,
+                  reasonName(state_.first_reason), state_.reasons);
+  } else {
+    std::snprintf(buf, n, "e-stop at t=%.3f: %s; reasons 0x%03x", state_.since,
+                  reasonName(state_.first_reason), state_.reasons);
+  }
+}
+
+}  // namespace pecman::onboard

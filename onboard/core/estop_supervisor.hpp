@@ -1,0 +1,105 @@
+// EStopSupervisor: the onboard safety latch.
+//
+// Every control tick the caller passes the freshness timestamps and flags of
+// all e-stop sources; the supervisor computes the current reasons and
+// latches. Once latched, the e-stop stays active until reset() is called
+// while no reason is present. step() and reset() are O(1) and never
+// allocate (the text is a fixed buffer, rewritten only when the state
+// changes). Time t [s] is any monotonic clock, passed in. Single-threaded.
+//
+// Start-up: until every enabled source has been seen healthy once, the
+// output is active with the missing reasons but NOT latched ("waiting for
+// inputs"); the first fully healthy tick arms the latch. After that any
+// reason latches.
+//
+// What the caller must do on active: command zero velocity in the very next
+// CAN frame (MotorLink does this) and bypass smoothing (VelocityLimiter::stopNow).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "shared/core/result.hpp"
+
+namespace pecman::onboard {
+
+/// E-stop reasons (bitmask). Values are part of the wire format: the native
+/// CAN EStop frame carries the low 16 bits; the DDS state message carries all.
+enum EStopReason : std::uint32_t {
+  kReasonNone = 0,
+  kReasonPlanStale = 1u << 0,        ///< no plan within plan_timeout (only while following)
+  kReasonCentralLost = 1u << 1,      ///< central heartbeat older than central_timeout
+  kReasonPoseStale = 1u << 2,        ///< no pose within pose_timeout
+  kReasonObstacleInZone = 1u << 3,   ///< a tracked obstacle inside the stop zone
+  kReasonScanInZone = 1u << 4,       ///< scan points inside the stop zone
+  kReasonMotorLost = 1u << 5,        ///< motor-controller heartbeat older than motor_timeout
+  kReasonMotorFault = 1u << 6,       ///< motor controller reports a fault
+  kReasonBusDown = 1u << 7,          ///< CAN interface down (ENETDOWN) or unusable
+  kReasonBusOff = 1u << 8,           ///< CAN controller bus-off
+  kReasonExternal = 1u << 9,         ///< external e-stop (topic, button, CAN EStop frame)
+  kReasonAll = (1u << 10) - 1,
+};
+/// Short name of the lowest set bit of `reasons` ("none" for 0).
+const char* reasonName(std::uint32_t reasons);
+
+/// "Never seen": use as the timestamp of a source that has not reported yet.
+inline constexpr double kNever = -std::numeric_limits<double>::infinity();
+
+struct SupervisorParams {
+  double plan_timeout = 1.0;       ///< [s]
+  double central_timeout = 0.150;  ///< [s]
+  double pose_timeout = 0.25;      ///< [s]
+  double motor_timeout = 0.35;     ///< [s] (heartbeats every 100 ms: 3 lost + jitter)
+  std::uint32_t enabled = kReasonAll;  ///< sources that can trigger (others ignored)
+  core::Result<void> validate() const;
+};
+
+/// Everything the supervisor looks at in one tick. Timestamps are the times
+/// the last message of the source was received (kNever if none).
+struct SupervisorInputs {
+  double plan_t = kNever;
+  double central_t = kNever;
+  double pose_t = kNever;
+  double motor_t = kNever;
+  bool plan_required = true;  ///< false while the robot does not follow a plan (hold/flee/push)
+  bool obstacle_in_zone = false;
+  bool scan_in_zone = false;
+  bool motor_fault = false;
+  bool bus_down = false;
+  bool bus_off = false;
+  bool external = false;
+};
+
+/// The published e-stop state (plain struct; the DDS adapter converts it).
+struct EStopState {
+  bool active = true;               ///< command zero velocity
+  bool latched = false;             ///< needs reset() (false while waiting for inputs)
+  std::uint32_t reasons = 0;        ///< all reasons seen since the latch (or current while waiting)
+  std::uint32_t current = 0;        ///< reasons present in the last tick
+  std::uint32_t first_reason = 0;   ///< the single reason that tripped the latch
+  double since = kNever;            ///< [s] time of the latch
+  std::array<char, 160> text{};     ///< human-readable, NUL-terminated
+};
+
+class EStopSupervisor {
+ public:
+  explicit EStopSupervisor(const SupervisorParams& p);
+
+  const EStopState& step(double t, const SupervisorInputs& in);
+  /// Clears the latch if no reason is present now (computed from `in` at
+  /// t); otherwise returns the reasons that block the reset and stays
+  /// latched. Resetting an unlatched supervisor is a no-op success.
+  std::uint32_t reset(double t, const SupervisorInputs& in);
+  const EStopState& state() const { return state_; }
+  /// Reasons present for these inputs at time t (pure, O(1)).
+  std::uint32_t evaluate(double t, const SupervisorInputs& in) const;
+
+ private:
+  void writeText(double t, const SupervisorInputs& in);
+  SupervisorParams p_;
+  EStopState state_;
+  bool armed_ = false;
+};
+
+}  // namespace pecman::onboard

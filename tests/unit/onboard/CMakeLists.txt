@@ -1,0 +1,5 @@
+find_package(Threads REQUIRED)
+pecman_add_test(onboard_core_test
+  SOURCES velocity_limiter_test.cpp path_follower_test.cpp estop_supervisor_test.cpp
+          stop_zone_test.cpp motor_link_test.cpp control_core_test.cpp spsc_ring_test.cpp
+  DEPS pecman::onboard_core Threads::Threads)

@@ -1,0 +1,121 @@
+#include "onboard/core/control_core.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace pecman::onboard {
+namespace {
+
+namespace native = can::native;
+
+class ControlCoreTest : public ::testing::Test {
+ protected:
+  ControlCoreTest() : core_(params()) {}
+  static ControlParams params() {
+    ControlParams p;
+    EXPECT_TRUE(p.validate().ok());
+    return p;
+  }
+  // Feeds every input fresh at time t (motor heartbeat running).
+  void feed(double t) {
+    core_.onPose(t, pose_);
+    core_.onCentralHeartbeat(t);
+    core_.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
+                                                         native::FaultCode::kNone, 0, 0}));
+  }
+  void startFollowing() {
+    std::vector<core::Vec2> path;
+    for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
+    ASSERT_TRUE(core_.onPlan(0.0, path).ok());
+    for (int i = 0; i < 50; ++i) {
+      t_ = 0.02 * i;
+      core_.onPlan(t_, path).ok();
+      feed(t_);
+      core_.step(t_);
+    }
+  }
+  ControlCore core_;
+  core::Pose2 pose_;
+  double t_ = 0.0;
+};
+
+TEST_F(ControlCoreTest, DrivesWhenHealthy) {
+  startFollowing();
+  const TickOutput& out = core_.last();
+  EXPECT_FALSE(out.estop.active) << out.estop.text.data();
+  EXPECT_GT(out.cmd.v, 0.3);
+  ASSERT_FALSE(out.frames.empty());
+  const auto cmd = native::decodeWheelCommand(out.frames[0]);
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_GT(cmd->left, 5.0);
+  EXPECT_EQ(cmd->mode, 1);
+}
+
+TEST_F(ControlCoreTest, EStopZeroesTheVeryNextFrame) {
+  startFollowing();
+  ASSERT_GT(core_.last().cmd.v, 0.3);
+  // Central heartbeat stops; 160 ms later the next tick must command zero.
+  const double t_last = t_;
+  for (double t = t_last + 0.02; t < t_last + 0.2; t += 0.02) {
+    core_.onPose(t, pose_);
+    core_.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
+                                                         native::FaultCode::kNone, 0, 0}));
+    const TickOutput& out = core_.step(t);
+    if (t - t_last > 0.150 + 1e-9) {
+      ASSERT_TRUE(out.estop.active);
+      EXPECT_EQ(out.estop.first_reason, kReasonCentralLost);
+      ASSERT_GE(out.frames.size(), 2u);
+      EXPECT_TRUE(native::decodeEStop(out.frames[0])->active);
+      EXPECT_EQ(native::decodeWheelCommand(out.frames[1])->left, 0.0);
+      EXPECT_EQ(out.cmd.v, 0.0);
+      break;
+    }
+    EXPECT_FALSE(out.estop.active) << t;
+  }
+  EXPECT_TRUE(core_.last().estop.active);
+  // Resume heartbeat: still latched until reset.
+  const double t2 = t_last + 0.3;
+  feed(t2);
+  core_.onPlan(t2, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
+  EXPECT_TRUE(core_.step(t2).estop.active);
+  EXPECT_EQ(core_.requestReset(t2 + 0.01), 0u);
+  const TickOutput& out = core_.step(t2 + 0.02);
+  EXPECT_FALSE(out.estop.active);
+  ASSERT_GE(out.frames.size(), 3u);
+  const auto release = native::decodeEStop(out.frames[0]);  // reset frames go first
+  ASSERT_TRUE(release.has_value());
+  EXPECT_FALSE(release->active);
+}
+
+TEST_F(ControlCoreTest, ExternalEStopFrameFromAnotherNode) {
+  startFollowing();
+  core_.onCanFrame(t_, native::encode(native::EStop{true, 9, 0}));
+  feed(t_ + 0.02);
+  EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonExternal);
+}
+
+TEST_F(ControlCoreTest, ScanInStopZone) {
+  startFollowing();
+  core::LaserScan scan;
+  scan.angle_min = -0.1;
+  scan.angle_increment = 0.05;
+  scan.range_max = 10.0;
+  scan.ranges.assign(5, 0.3f);
+  core_.onScan(t_, scan);
+  feed(t_ + 0.02);
+  core_.onPlan(t_ + 0.02, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
+  EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonScanInZone);
+}
+
+TEST_F(ControlCoreTest, BusOffAndMotorFault) {
+  startFollowing();
+  core_.setBusState(false, true);
+  feed(t_ + 0.02);
+  core_.onPlan(t_ + 0.02, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
+  EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonBusOff);
+  EXPECT_NE(core_.requestReset(t_ + 0.03) & kReasonBusOff, 0u);  // still bus-off: refused
+}
+
+}  // namespace
+}  // namespace pecman::onboard

@@ -1,0 +1,146 @@
+#include "onboard/core/estop_supervisor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <functional>
+#include <string>
+
+namespace pecman::onboard {
+namespace {
+
+// All sources healthy at time t.
+SupervisorInputs healthy(double t) {
+  SupervisorInputs in;
+  in.plan_t = in.central_t = in.pose_t = in.motor_t = t;
+  return in;
+}
+
+EStopSupervisor armed(const SupervisorParams& p = {}) {
+  EStopSupervisor s(p);
+  EXPECT_FALSE(s.step(0.0, healthy(0.0)).active);
+  return s;
+}
+
+TEST(EStopSupervisor, WaitsForInputsWithoutLatching) {
+  EStopSupervisor s{SupervisorParams{}};
+  SupervisorInputs in;  // nothing received yet
+  const EStopState& st = s.step(0.0, in);
+  EXPECT_TRUE(st.active);
+  EXPECT_FALSE(st.latched);
+  EXPECT_NE(st.reasons & kReasonCentralLost, 0u);
+  EXPECT_NE(std::string(st.text.data()).find("waiting"), std::string::npos);
+  EXPECT_FALSE(s.step(0.1, healthy(0.1)).active);  // arms by itself, no reset needed
+}
+
+struct SourceCase {
+  const char* name;
+  std::uint32_t reason;
+  std::function<void(SupervisorInputs&, double t)> fault;  // make this one source bad at t
+};
+
+TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
+  const SupervisorParams p;
+  const SourceCase cases[] = {
+      {"plan", kReasonPlanStale, [&](auto& in, double t) { in.plan_t = t - p.plan_timeout - 0.01; }},
+      {"central", kReasonCentralLost,
+       [&](auto& in, double t) { in.central_t = t - p.central_timeout - 0.001; }},
+      {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_timeout - 0.01; }},
+      {"obstacle", kReasonObstacleInZone, [](auto& in, double) { in.obstacle_in_zone = true; }},
+      {"scan", kReasonScanInZone, [](auto& in, double) { in.scan_in_zone = true; }},
+      {"motor heartbeat", kReasonMotorLost,
+       [&](auto& in, double t) { in.motor_t = t - p.motor_timeout - 0.01; }},
+      {"motor fault", kReasonMotorFault, [](auto& in, double) { in.motor_fault = true; }},
+      {"bus down", kReasonBusDown, [](auto& in, double) { in.bus_down = true; }},
+      {"bus off", kReasonBusOff, [](auto& in, double) { in.bus_off = true; }},
+      {"external", kReasonExternal, [](auto& in, double) { in.external = true; }},
+  };
+  std::uint32_t all = 0;
+  for (const SourceCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    EStopSupervisor s = armed(p);
+    SupervisorInputs bad = healthy(1.0);
+    c.fault(bad, 1.0);
+    const EStopState& st = s.step(1.0, bad);
+    EXPECT_TRUE(st.active);
+    EXPECT_TRUE(st.latched);
+    EXPECT_EQ(st.first_reason, c.reason);
+    EXPECT_EQ(st.reasons, c.reason);
+    EXPECT_DOUBLE_EQ(st.since, 1.0);
+    EXPECT_NE(std::string(st.text.data()).find(reasonName(c.reason)), std::string::npos)
+        << st.text.data();
+    // Source recovers: still latched.
+    EXPECT_TRUE(s.step(1.02, healthy(1.02)).active);
+    // Reset while the source is bad is refused and names it.
+    EXPECT_EQ(s.reset(1.03, bad) & c.reason, c.reason);
+    EXPECT_TRUE(s.state().active);
+    // Reset when healthy clears.
+    EXPECT_EQ(s.reset(1.04, healthy(1.04)), 0u);
+    EXPECT_FALSE(s.state().active);
+    EXPECT_FALSE(s.step(1.06, healthy(1.06)).active);
+    all |= c.reason;
+  }
+  EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll));
+}
+
+TEST(EStopSupervisor, CentralHeartbeatDefaultIs150ms) {
+  EStopSupervisor s = armed();
+  SupervisorInputs in = healthy(0.0);
+  in.central_t = 0.0;
+  in.plan_t = in.pose_t = in.motor_t = 0.15;
+  EXPECT_FALSE(s.step(0.15, in).active);   // exactly at the limit: still fine
+  in.plan_t = in.pose_t = in.motor_t = 0.151;
+  EXPECT_TRUE(s.step(0.151, in).active);
+  EXPECT_EQ(s.state().first_reason, kReasonCentralLost);
+  EXPECT_NE(std::string(s.state().text.data()).find("0.151 s > 0.150 s"), std::string::npos)
+      << s.state().text.data();
+}
+
+TEST(EStopSupervisor, AccumulatesReasonsAndKeepsTheFirst) {
+  EStopSupervisor s = armed();
+  SupervisorInputs in = healthy(1.0);
+  in.external = true;
+  s.step(1.0, in);
+  in = healthy(1.1);
+  in.bus_off = true;
+  const EStopState& st = s.step(1.1, in);
+  EXPECT_EQ(st.first_reason, kReasonExternal);
+  EXPECT_EQ(st.reasons, kReasonExternal | kReasonBusOff);
+  EXPECT_EQ(st.current, kReasonBusOff);
+}
+
+TEST(EStopSupervisor, PlanNotRequiredWhileHoldingAndDisabledSources) {
+  SupervisorParams p;
+  p.enabled = kReasonAll & ~kReasonCentralLost;
+  EStopSupervisor s = armed(p);
+  SupervisorInputs in = healthy(5.0);
+  in.plan_t = kNever;
+  in.plan_required = false;
+  in.central_t = kNever;  // disabled source
+  EXPECT_FALSE(s.step(5.0, in).active);
+  in.plan_required = true;
+  EXPECT_TRUE(s.step(5.02, in).active);
+  EXPECT_EQ(s.state().first_reason, kReasonPlanStale);
+}
+
+TEST(EStopSupervisor, FutureTimestampsCountAsStale) {
+  EStopSupervisor s = armed();
+  SupervisorInputs in = healthy(1.0);
+  in.pose_t = 5.0;  // a clock jump
+  EXPECT_TRUE(s.step(1.0, in).active);
+  EXPECT_EQ(s.state().first_reason, kReasonPoseStale);
+}
+
+TEST(SupervisorParams, Validation) {
+  SupervisorParams p;
+  EXPECT_TRUE(p.validate().ok());
+  p.central_timeout = 0.0;
+  ASSERT_FALSE(p.validate().ok());
+  EXPECT_NE(p.validate().error().message.find("central_timeout"), std::string::npos);
+  p = SupervisorParams{};
+  p.enabled = 1u << 20;
+  EXPECT_FALSE(p.validate().ok());
+}
+
+}  // namespace
+}  // namespace pecman::onboard

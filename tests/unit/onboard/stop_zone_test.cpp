@@ -1,0 +1,80 @@
+#include "onboard/core/stop_zone.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace pecman::onboard {
+namespace {
+
+// A 360-beam scan with every beam at `far` except those pointing within
+// `half_angle` of straight ahead, which see a wall at `near`.
+core::LaserScan scanWithObjectAhead(double near, double half_angle, double far = 5.0) {
+  core::LaserScan s;
+  s.angle_min = -M_PI;
+  s.angle_increment = 2 * M_PI / 360;
+  s.range_min = 0.05;
+  s.range_max = 10.0;
+  for (int i = 0; i < 360; ++i) {
+    const double a = s.angle_min + i * s.angle_increment;
+    s.ranges.push_back(static_cast<float>(std::abs(a) <= half_angle ? near / std::cos(a) : far));
+  }
+  return s;
+}
+
+TEST(StopZone, ScanPointsAheadTrigger) {
+  StopZoneParams p;
+  const core::Pose2 mount{0.1, 0.0, 0.0};  // LiDAR 10 cm ahead of the base
+  // Object 0.25 m in front of the sensor = 0.35 m from base: inside [0.2, 0.45].
+  EXPECT_GE(scanPointsInStopZone(scanWithObjectAhead(0.25, 0.3), mount, 0.0, p), p.min_points);
+  // 0.6 m from base: outside at standstill, inside at 0.5 m/s (reach 0.7 m).
+  const auto s = scanWithObjectAhead(0.5, 0.3);
+  EXPECT_EQ(scanPointsInStopZone(s, mount, 0.0, p), 0u);
+  EXPECT_GE(scanPointsInStopZone(s, mount, 0.5, p), p.min_points);
+  // Reversing does not extend the front zone.
+  EXPECT_EQ(scanPointsInStopZone(s, mount, -0.5, p), 0u);
+}
+
+TEST(StopZone, InvalidReturnsAndSidePointsIgnored) {
+  StopZoneParams p;
+  core::LaserScan s = scanWithObjectAhead(0.25, 0.3);
+  for (auto& r : s.ranges) {
+    if (r < 1.0f) r = NAN;
+  }
+  EXPECT_EQ(scanPointsInStopZone(s, core::Pose2{}, 0.0, p), 0u);
+  // A point 0.3 m ahead but 0.4 m to the side (zone half width 0.25).
+  core::LaserScan side;
+  side.angle_min = std::atan2(0.4, 0.3);
+  side.angle_increment = 0.0;
+  side.range_max = 10.0;
+  side.ranges.assign(5, 0.5f);
+  EXPECT_EQ(scanPointsInStopZone(side, core::Pose2{}, 0.0, p), 0u);
+}
+
+TEST(StopZone, ObstacleDiscOverlap) {
+  StopZoneParams p;
+  const core::Pose2 robot{2.0, 1.0, M_PI / 2};  // facing +y
+  std::vector<core::TrackedObstacle> obs(1);
+  obs[0].radius = 0.1;
+  obs[0].pos = core::Vec2(2.0, 1.5);  // 0.5 ahead: disc reaches 0.4 < 0.45
+  EXPECT_TRUE(obstacleInStopZone(obs, robot, 0.0, p));
+  obs[0].pos = core::Vec2(2.0, 1.7);  // 0.7 ahead
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 0.0, p));
+  EXPECT_TRUE(obstacleInStopZone(obs, robot, 0.6, p));
+  obs[0].pos = core::Vec2(1.5, 1.3);  // beside the robot, outside the width
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 0.0, p));
+  obs[0].pos = core::Vec2(2.0, 0.6);  // behind
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 0.6, p));
+}
+
+TEST(StopZoneParams, Validation) {
+  StopZoneParams p;
+  EXPECT_TRUE(p.validate().ok());
+  p.width = -1.0;
+  EXPECT_FALSE(p.validate().ok());
+  EXPECT_NE(p.validate().error().message.find("stop_zone.width"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pecman::onboard
