@@ -1,0 +1,57 @@
+// Plain (DDS-free) forms of the pecman_msgs messages that have no shared/core
+// type yet. Header-only, no Cyclone includes, so pure cores may use them.
+// The wire forms are in shared/msg/idl/pecman_msgs.idl; convert_fleet.hpp
+// converts between the two.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shared/core/fleet_types.hpp"
+#include "shared/core/geometry.hpp"
+
+namespace pecman::msg {
+
+/// Heartbeat.state (pecman_msgs/Heartbeat STATE_*).
+enum class HeartbeatState : std::uint8_t { kOk = 0, kDegraded = 1, kEstop = 2, kShuttingDown = 3 };
+
+/// Liveness message of "central" or one robot; seq increases by 1 per beat.
+struct Heartbeat {
+  std::string sender;
+  std::uint64_t seq = 0;
+  HeartbeatState state = HeartbeatState::kOk;
+};
+
+/// Bits of EstopState.reasons (pecman_msgs/EstopState REASON_*).
+namespace estop_reason {
+inline constexpr std::uint32_t kExternal = 1u;          ///< external e-stop topic / CAN frame
+inline constexpr std::uint32_t kHeartbeatTimeout = 2u;  ///< central heartbeat missing
+inline constexpr std::uint32_t kPlanTimeout = 4u;       ///< no fresh plan
+inline constexpr std::uint32_t kObstacle = 8u;          ///< obstacle inside the stop zone
+inline constexpr std::uint32_t kMotorFault = 16u;
+inline constexpr std::uint32_t kCanBusOff = 32u;
+inline constexpr std::uint32_t kAll = 63u;              ///< every defined bit
+}  // namespace estop_reason
+
+/// Latched e-stop state of one robot.
+struct EstopState {
+  bool active = false;
+  std::uint32_t reasons = 0;  ///< estop_reason bits; other bits are rejected
+  std::string reason;         ///< human-readable detail
+};
+
+/// Walls newly found in one robot's map, in the shared map frame [m].
+struct MapDelta {
+  std::string source_robot;
+  std::uint64_t seq = 0;
+  std::vector<core::Segment> walls;
+};
+
+/// A coordination command addressed to one robot by name.
+struct RobotCommand {
+  std::string robot;
+  core::CoordCommand command;
+};
+
+}  // namespace pecman::msg

@@ -1,0 +1,3 @@
+# Tracked dynamic obstacles of one robot (or the fused fleet view).
+std_msgs/Header header           # frame_id: map frame, stamp: detection time
+Obstacle[] obstacles
