@@ -1,0 +1,2 @@
+# Onboard hardware drivers (the only code that touches file descriptors).
+add_subdirectory(can)
