@@ -23,13 +23,17 @@ static_assert(pecman_msgs_msg_dds__Heartbeat_Constants_STATE_OK == static_cast<i
 static_assert(pecman_msgs_msg_dds__Heartbeat_Constants_STATE_DEGRADED == static_cast<int>(HeartbeatState::kDegraded));
 static_assert(pecman_msgs_msg_dds__Heartbeat_Constants_STATE_ESTOP == static_cast<int>(HeartbeatState::kEstop));
 static_assert(pecman_msgs_msg_dds__Heartbeat_Constants_STATE_SHUTTING_DOWN == static_cast<int>(HeartbeatState::kShuttingDown));
-static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_EXTERNAL == estop_reason::kExternal);
-static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_HEARTBEAT_TIMEOUT == estop_reason::kHeartbeatTimeout);
-static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_PLAN_TIMEOUT == estop_reason::kPlanTimeout);
-static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_OBSTACLE == estop_reason::kObstacle);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_PLAN_STALE == estop_reason::kPlanStale);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_CENTRAL_LOST == estop_reason::kCentralLost);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_POSE_STALE == estop_reason::kPoseStale);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_OBSTACLE_IN_ZONE == estop_reason::kObstacleInZone);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_SCAN_IN_ZONE == estop_reason::kScanInZone);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_MOTOR_LOST == estop_reason::kMotorLost);
 static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_MOTOR_FAULT == estop_reason::kMotorFault);
-static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_CAN_BUS_OFF == estop_reason::kCanBusOff);
-static_assert(estop_reason::kAll == 63u);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_BUS_DOWN == estop_reason::kBusDown);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_BUS_OFF == estop_reason::kBusOff);
+static_assert(pecman_msgs_msg_dds__EstopState_Constants_REASON_EXTERNAL == estop_reason::kExternal);
+static_assert(estop_reason::kAll == 1023u);
 
 namespace {
 

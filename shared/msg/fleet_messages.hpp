@@ -23,15 +23,20 @@ struct Heartbeat {
   HeartbeatState state = HeartbeatState::kOk;
 };
 
-/// Bits of EstopState.reasons (pecman_msgs/EstopState REASON_*).
+/// Bits of EstopState.reasons (pecman_msgs/EstopState REASON_*); the same
+/// values as pecman::onboard::EStopReason (tests/unit/msg checks it).
 namespace estop_reason {
-inline constexpr std::uint32_t kExternal = 1u;          ///< external e-stop topic / CAN frame
-inline constexpr std::uint32_t kHeartbeatTimeout = 2u;  ///< central heartbeat missing
-inline constexpr std::uint32_t kPlanTimeout = 4u;       ///< no fresh plan
-inline constexpr std::uint32_t kObstacle = 8u;          ///< obstacle inside the stop zone
-inline constexpr std::uint32_t kMotorFault = 16u;
-inline constexpr std::uint32_t kCanBusOff = 32u;
-inline constexpr std::uint32_t kAll = 63u;              ///< every defined bit
+inline constexpr std::uint32_t kPlanStale = 1u;         ///< no plan within plan_timeout (only while following)
+inline constexpr std::uint32_t kCentralLost = 2u;       ///< central heartbeat older than central_timeout
+inline constexpr std::uint32_t kPoseStale = 4u;         ///< no pose within pose_timeout
+inline constexpr std::uint32_t kObstacleInZone = 8u;    ///< a tracked obstacle inside the stop zone
+inline constexpr std::uint32_t kScanInZone = 16u;       ///< scan points inside the stop zone
+inline constexpr std::uint32_t kMotorLost = 32u;        ///< motor-controller heartbeat missing
+inline constexpr std::uint32_t kMotorFault = 64u;       ///< motor controller reports a fault
+inline constexpr std::uint32_t kBusDown = 128u;         ///< CAN interface down or unusable
+inline constexpr std::uint32_t kBusOff = 256u;          ///< CAN controller bus-off
+inline constexpr std::uint32_t kExternal = 512u;        ///< external e-stop (topic, button, CAN EStop frame)
+inline constexpr std::uint32_t kAll = 1023u;            ///< every defined bit
 }  // namespace estop_reason
 
 /// Latched e-stop state of one robot.

@@ -19,14 +19,20 @@ core::Error fieldError(std::string_view msg, std::string_view what) {
 }
 
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Prefer the shortest form that round-trips.
-  for (int prec = 1; prec < 17; ++prec) {
-    char shorter[32];
-    std::snprintf(shorter, sizeof shorter, "%.*g", prec, v);
-    if (std::strtod(shorter, nullptr) == v) return shorter;
+  char buf[64];
+  if (!std::isfinite(v)) {
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
   }
+  // Plain decimals for everyday magnitudes ("2000000", "0.05"), else %g;
+  // in both cases the fewest digits that read back as v.
+  const double a = std::fabs(v);
+  const bool fixed = a == 0.0 || (a >= 1e-4 && a < 1e15);
+  for (int prec = fixed ? 0 : 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, fixed ? "%.*f" : "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 
