@@ -1,0 +1,6 @@
+# Integration tests (label: integration), one folder per area.
+foreach(sub msg fleet onboard system faults)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
