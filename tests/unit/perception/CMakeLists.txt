@@ -1,4 +1,4 @@
-# Generator of the synthetic scan log in data/ (run by hand; see docs/PERCEPTION.md).
+# Generator of the SYNTHETIC scan log in data/ (run by hand; see data/README.md).
 add_executable(pecman-gen-scanlog gen_scan_log.cpp)
 target_link_libraries(pecman-gen-scanlog PRIVATE pecman::perception pecman::warnings)
 set_target_properties(pecman-gen-scanlog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
