@@ -38,6 +38,7 @@ inline constexpr double kMaxResolution = 1000.0;
 
 struct MapYaml {
   std::string image;              ///< image path exactly as written in the YAML
+  int image_line = 0;             ///< line of the `image` key (for error messages)
   double resolution = 0.05;       ///< [m/cell], finite, in (0, kMaxResolution]
   core::Pose2 origin;             ///< pose of cell (0,0)'s outer corner [m, rad]
   bool negate = false;            ///< true: white is occupied, black is free

@@ -1,0 +1,159 @@
+#include "central/mapping/map_loader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace pecman::mapping {
+namespace {
+
+// The map_server rules of map_loader.hpp for one pixel.
+class PixelRule {
+ public:
+  PixelRule(const MapYaml& y, std::uint32_t maxval) : y_(y), max_(static_cast<double>(maxval)) {}
+
+  // `colour_mean`: mean of the colour channels; `alpha`: the alpha sample
+  // (maxval if the image has none); `with_alpha`: whether it has one.
+  std::int8_t value(double colour_mean, double alpha, bool with_alpha) const {
+    switch (y_.mode) {
+      case MapMode::kRaw: {
+        const double v = std::round(colour_mean * 255.0 / max_);
+        return (v >= 0.0 && v <= 100.0) ? static_cast<std::int8_t>(v) : std::int8_t{-1};
+      }
+      case MapMode::kScale: {
+        if (with_alpha && alpha != max_) return -1;
+        const double occ = occupancy(colour_mean);
+        if (occ > y_.occupied_thresh) return 100;
+        if (occ < y_.free_thresh) return 0;
+        const double r = (occ - y_.free_thresh) / (y_.occupied_thresh - y_.free_thresh);
+        return static_cast<std::int8_t>(std::clamp(std::nearbyint(r * 100.0), 0.0, 100.0));
+      }
+      case MapMode::kTrinary:
+        break;
+    }
+    // Trinary: alpha counts as a fourth channel (colour_mean is over 3).
+    const double mean = with_alpha ? (3.0 * colour_mean + alpha) / 4.0 : colour_mean;
+    const double occ = occupancy(mean);
+    if (occ > y_.occupied_thresh) return 100;
+    if (occ < y_.free_thresh) return 0;
+    return -1;
+  }
+
+ private:
+  double occupancy(double mean) const { return y_.negate ? mean / max_ : (max_ - mean) / max_; }
+
+  const MapYaml& y_;
+  double max_;
+};
+
+void fillGrey(const MapImage& img, const PixelRule& rule, core::OccupancyGrid& g) {
+  // One value per grey level: a lookup table (<= 65536 entries).
+  std::vector<std::int8_t> lut(std::size_t{img.maxval} + 1);
+  for (std::size_t v = 0; v < lut.size(); ++v) {
+    lut[v] = rule.value(static_cast<double>(v), static_cast<double>(img.maxval), false);
+  }
+  for (std::uint32_t row = 0; row < img.height; ++row) {
+    const std::uint16_t* src = img.samples.data() + std::size_t{row} * img.width;
+    std::int8_t* dst = g.data.data() + std::size_t{img.height - 1 - row} * img.width;
+    for (std::uint32_t x = 0; x < img.width; ++x) dst[x] = lut[src[x]];
+  }
+}
+
+void fillGeneral(const MapImage& img, const PixelRule& rule, core::OccupancyGrid& g) {
+  const std::uint32_t colours = img.channels >= 3 ? 3 : 1;
+  const bool alpha = img.hasAlpha();
+  for (std::uint32_t row = 0; row < img.height; ++row) {
+    std::int8_t* dst = g.data.data() + std::size_t{img.height - 1 - row} * img.width;
+    for (std::uint32_t x = 0; x < img.width; ++x) {
+      double sum = 0.0;
+      for (std::uint32_t c = 0; c < colours; ++c) sum += img.sample(x, row, c);
+      const double a = alpha ? img.sample(x, row, img.channels - 1) : img.maxval;
+      dst[x] = rule.value(sum / colours, a, alpha);
+    }
+  }
+}
+
+}  // namespace
+
+core::Result<core::OccupancyGrid> imageToGrid(const MapImage& image, const MapYaml& yaml,
+                                              std::string_view source) {
+  const std::string src(source);
+  if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
+      image.maxval == 0 ||
+      image.samples.size() != std::size_t{image.width} * image.height * image.channels) {
+    return core::makeError(src + ": inconsistent image (size, channels or sample count)");
+  }
+  core::OccupancyGrid g;
+  g.width = image.width;
+  g.height = image.height;
+  g.resolution = yaml.resolution;
+  g.origin = yaml.origin;
+  g.data.resize(std::size_t{image.width} * image.height);
+  const PixelRule rule(yaml, image.maxval);
+  if (image.channels == 1) {
+    fillGrey(image, rule, g);
+  } else {
+    fillGeneral(image, rule, g);
+  }
+  return g;
+}
+
+core::Result<core::OccupancyGrid> gridFromImageBytes(std::span<const std::uint8_t> bytes,
+                                                     const MapYaml& yaml, std::string_view source,
+                                                     const ImageLimits& limits) {
+  auto img = decodeMapImage(bytes, source, limits);
+  if (!img) return img.error();
+  return imageToGrid(*img, yaml, source);
+}
+
+core::Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path,
+                                                      std::uint64_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return core::makeError(path + ": cannot open: no such file");
+  if (!fs::is_regular_file(status)) return core::makeError(path + ": cannot open: not a file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) return core::makeError(path + ": cannot read its size: " + ec.message());
+  if (size > max_bytes) {
+    return core::makeError(path + ": file of " + std::to_string(size) +
+                           " bytes is larger than the limit of " + std::to_string(max_bytes));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return core::makeError(path + ": cannot open: " + std::strerror(errno));
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (static_cast<std::uint64_t>(in.gcount()) != size) {
+    return core::makeError(path + ": read error (file changed while reading?)");
+  }
+  return bytes;
+}
+
+core::Result<LoadedMap> loadMap(const std::string& yaml_path, const ImageLimits& limits) {
+  auto text = readFileBytes(yaml_path, kMaxMapYamlBytes);
+  if (!text) return text.error();
+  const std::string_view view(reinterpret_cast<const char*>(text->data()), text->size());
+  auto yaml = parseMapYaml(view, yaml_path);
+  if (!yaml) return yaml.error();
+  LoadedMap out;
+  out.yaml = std::move(*yaml);
+  out.yaml_path = yaml_path;
+  const std::filesystem::path image(out.yaml.image);
+  out.image_path = image.is_absolute()
+                       ? image.string()
+                       : (std::filesystem::path(yaml_path).parent_path() / image).string();
+  auto bytes = readFileBytes(out.image_path, kMaxImageFileBytes);
+  if (!bytes) {
+    return core::makeError(yaml_path + ":" + std::to_string(out.yaml.image_line) +
+                           ": key 'image': " + bytes.error().message);
+  }
+  auto grid = gridFromImageBytes(*bytes, out.yaml, out.image_path, limits);
+  if (!grid) return grid.error();
+  out.grid = std::move(*grid);
+  return out;
+}
+
+}  // namespace pecman::mapping

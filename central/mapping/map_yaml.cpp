@@ -1,0 +1,263 @@
+#include "central/mapping/map_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace pecman::mapping {
+namespace {
+
+// yaml-cpp parses recursively; these bounds keep the recursion shallow for
+// any input (a map YAML needs depth 2).
+constexpr int kMaxFlowDepth = 16;
+constexpr std::size_t kMaxIndent = 128;
+constexpr int kMaxLineIndicators = 16;
+
+core::Error fail(std::string_view source, int line, const std::string& what) {
+  std::ostringstream os;
+  os << source;
+  if (line > 0) os << ":" << line;
+  os << ": " << what;
+  return core::Error{os.str()};
+}
+
+// Rejects inputs that could make the recursive parser go deep or that are not
+// text at all. Returns the error message, or nothing.
+std::optional<core::Error> guardText(std::string_view text, std::string_view source) {
+  if (text.size() > kMaxMapYamlBytes) {
+    return fail(source, 0, "expected a map YAML of at most 65536 bytes, got " +
+                               std::to_string(text.size()) + " bytes");
+  }
+  int line = 1;
+  int flow = 0;
+  std::size_t col = 0;
+  int indicators = 0;
+  bool leading = true;
+  for (const char c : text) {
+    if (c == '\0') return fail(source, line, "unexpected NUL byte (is this a binary file?)");
+    if (c == '\n') {
+      ++line;
+      col = 0;
+      indicators = 0;
+      leading = true;
+      continue;
+    }
+    if (c == '[' || c == '{') ++flow;
+    if ((c == ']' || c == '}') && flow > 0) --flow;
+    if (flow > kMaxFlowDepth) return fail(source, line, "nesting of [ ] / { } deeper than 16");
+    if (leading && (c == ' ' || c == '\t')) {
+      if (++col > kMaxIndent) return fail(source, line, "indentation deeper than 128 columns");
+    } else if (leading && (c == '-' || c == '?')) {
+      if (++indicators > kMaxLineIndicators) {
+        return fail(source, line, "more than 16 nested '-' / '?' indicators on one line");
+      }
+    } else {
+      leading = false;
+    }
+  }
+  return std::nullopt;
+}
+
+// Line of a node (1-based); null values have no useful mark: the fallback
+// (the key's line) is used for them.
+int lineOf(const YAML::Node& node, int fallback) {
+  if (node.IsNull()) return fallback;
+  const int l = node.Mark().line;
+  return l >= 0 ? l + 1 : fallback;
+}
+
+// Strict number: the whole scalar, finite, optional leading '+'.
+bool toNumber(std::string_view s, double& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, out);
+  return !s.empty() && ec == std::errc() && ptr == end && std::isfinite(out);
+}
+
+std::string shown(const YAML::Node& node) {
+  if (node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  core::Result<MapYaml> read(const YAML::Node& doc) {
+    if (!doc.IsMap()) {
+      return fail(source_, lineOf(doc, 1),
+                  "expected a mapping of map_server keys (image, resolution, origin, ...), got " +
+                      shown(doc));
+    }
+    std::map<std::string, int> seen;  // key -> line of first occurrence
+    for (auto it = doc.begin(); it != doc.end(); ++it) {
+      if (!it->first.IsScalar()) continue;  // unknown (non-scalar) keys are ignored
+      const std::string key = it->first.Scalar();
+      const int line = lineOf(it->first, 1);
+      if (!isKnown(key)) continue;
+      if (auto [pos, fresh] = seen.emplace(key, line); !fresh) {
+        return fail(source_, line, "key '" + key + "' given twice (first on line " +
+                                       std::to_string(pos->second) + ")");
+      }
+      if (auto bad = readKey(key, it->second, line)) return *bad;
+    }
+    for (const char* required : {"image", "resolution", "origin"}) {
+      if (!seen.count(required)) return missing(required);
+    }
+    if (!(out_.occupied_thresh > out_.free_thresh)) {
+      std::ostringstream os;
+      os << "key 'occupied_thresh': expected a value greater than free_thresh ("
+         << out_.free_thresh << "), got " << out_.occupied_thresh;
+      return fail(source_, seen.count("occupied_thresh") ? seen["occupied_thresh"] : 0, os.str());
+    }
+    return out_;
+  }
+
+ private:
+  static bool isKnown(const std::string& key) {
+    return key == "image" || key == "resolution" || key == "origin" || key == "negate" ||
+           key == "occupied_thresh" || key == "free_thresh" || key == "mode";
+  }
+
+  core::Error missing(const std::string& key) const {
+    const char* what = key == "image"        ? "the image file name"
+                       : key == "resolution" ? "metres per cell"
+                                             : "[x, y, yaw] of the bottom-left cell corner";
+    return fail(source_, 0, "missing required key '" + key + "' (" + what + ")");
+  }
+
+  std::optional<core::Error> readKey(const std::string& key, const YAML::Node& v, int line) {
+    if (key == "image") return readImage(v, line);
+    if (key == "resolution") return readResolution(v, line);
+    if (key == "origin") return readOrigin(v, line);
+    if (key == "negate") return readNegate(v, line);
+    if (key == "mode") return readMode(v, line);
+    return readThreshold(key, v, line, key == "occupied_thresh" ? out_.occupied_thresh
+                                                                : out_.free_thresh);
+  }
+
+  std::optional<core::Error> number(const std::string& what, const YAML::Node& v, int line,
+                                    double& out) const {
+    if (!v.IsScalar() || !toNumber(v.Scalar(), out)) {
+      return fail(source_, lineOf(v, line),
+                  what + ": expected a finite number, got " + shown(v));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readImage(const YAML::Node& v, int line) {
+    if (!v.IsScalar() || v.Scalar().empty()) {
+      return fail(source_, lineOf(v, line),
+                  "key 'image': expected the image file name, got " + shown(v));
+    }
+    out_.image = v.Scalar();
+    out_.image_line = line;
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readResolution(const YAML::Node& v, int line) {
+    if (auto bad = number("key 'resolution'", v, line, out_.resolution)) return bad;
+    if (!(out_.resolution > 0.0) || out_.resolution > kMaxResolution) {
+      return fail(source_, lineOf(v, line),
+                  "key 'resolution': expected metres per cell in (0, 1000], got " + shown(v));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readOrigin(const YAML::Node& v, int line) {
+    if (!v.IsSequence() || v.size() != 3) {
+      const std::string got =
+          v.IsSequence() ? std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s")
+                         : shown(v);
+      return fail(source_, lineOf(v, line),
+                  "key 'origin': expected [x, y, yaw] (3 numbers), got " + got);
+    }
+    double xyz[3];
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string what = "key 'origin' element " + std::to_string(i + 1) + " (" +
+                               (i == 0 ? "x" : i == 1 ? "y" : "yaw") + ")";
+      if (auto bad = number(what, v[i], line, xyz[i])) return bad;
+      if (i < 2 && std::abs(xyz[i]) > kMaxOriginMagnitude) {
+        return fail(source_, lineOf(v[i], line),
+                    what + ": expected metres within +-1e6, got " + shown(v[i]));
+      }
+    }
+    out_.origin = core::Pose2{xyz[0], xyz[1], xyz[2]};
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readNegate(const YAML::Node& v, int line) {
+    const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+    if (s == "0" || s == "false" || s == "False" || s == "FALSE") {
+      out_.negate = false;
+    } else if (s == "1" || s == "true" || s == "True" || s == "TRUE") {
+      out_.negate = true;
+    } else {
+      return fail(source_, lineOf(v, line),
+                  "key 'negate': expected 0, 1, true or false, got " + shown(v));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readMode(const YAML::Node& v, int line) {
+    const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+    if (s == "trinary") {
+      out_.mode = MapMode::kTrinary;
+    } else if (s == "scale") {
+      out_.mode = MapMode::kScale;
+    } else if (s == "raw") {
+      out_.mode = MapMode::kRaw;
+    } else {
+      return fail(source_, lineOf(v, line),
+                  "key 'mode': expected trinary, scale or raw, got " + shown(v));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<core::Error> readThreshold(const std::string& key, const YAML::Node& v, int line,
+                                           double& out) const {
+    if (auto bad = number("key '" + key + "'", v, line, out)) return bad;
+    if (out < 0.0 || out > 1.0) {
+      return fail(source_, lineOf(v, line),
+                  "key '" + key + "': expected a value in [0, 1], got " + shown(v));
+    }
+    return std::nullopt;
+  }
+
+  std::string_view source_;
+  MapYaml out_;
+};
+
+}  // namespace
+
+const char* modeName(MapMode mode) {
+  switch (mode) {
+    case MapMode::kScale:
+      return "scale";
+    case MapMode::kRaw:
+      return "raw";
+    case MapMode::kTrinary:
+      break;
+  }
+  return "trinary";
+}
+
+core::Result<MapYaml> parseMapYaml(std::string_view text, std::string_view source) {
+  if (auto bad = guardText(text, source)) return *bad;
+  try {
+    const YAML::Node doc = YAML::Load(std::string(text));
+    return Reader(source).read(doc);
+  } catch (const YAML::Exception& e) {
+    return fail(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
+  } catch (const std::exception& e) {
+    return fail(source, 0, std::string("invalid YAML: ") + e.what());
+  }
+}
+
+}  // namespace pecman::mapping

@@ -1,0 +1,12 @@
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+set(_mapping_test_sources
+  map_yaml_test.cpp map_image_test.cpp map_loader_test.cpp grid_walls_test.cpp)
+set(_mapping_test_deps pecman::mapping pecman::mapping_testing opencv_core opencv_imgcodecs)
+pecman_add_test(mapping_test
+  SOURCES ${_mapping_test_sources}
+  DEPS ${_mapping_test_deps})
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3
+# (GCC bug 105329); the tests build strings that way.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(mapping_test PRIVATE -Wno-restrict)
+endif()
