@@ -14,6 +14,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # the simulator and the benchmarks off; see cross/ and CMakePresets.json.
 option(PECMAN_BUILD_CENTRAL "Build the central server and its libraries" ON)
 option(PECMAN_BUILD_TOOLS "Build the simulator, benchmarks and tools" ON)
+option(PECMAN_BUILD_ONBOARD_TOOLS
+       "Build tools/motor-sim even with PECMAN_BUILD_TOOLS=OFF (aarch64 preset, for HIL)" OFF)
 option(PECMAN_BUILD_TESTS "Build the test suite" ON)
 option(PECMAN_BUILD_BENCH "Build the Google Benchmark suite (needs OMPL)" ON)
 if(DEFINED ENV{CI})
@@ -43,7 +45,15 @@ endif()
 add_subdirectory(onboard)
 if(PECMAN_BUILD_TOOLS)
   add_subdirectory(tools)
+elseif(PECMAN_BUILD_ONBOARD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/motor-sim/CMakeLists.txt)
+  # motor-sim needs, besides shared/ and onboard/, only the CLI parser that
+  # tools/sim defines (pecman::cli), not the simulator itself.
+  pecman_add_library(cli SOURCES tools/sim/cli_args.cpp DEPS pecman::core)
+  add_subdirectory(tools/motor-sim)
 endif()
 if(PECMAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# Robot-side support (sd_notify, the arm64 .deb): last, so its install rules
+# see every target. See cross/CMakeLists.txt.
+add_subdirectory(cross)
