@@ -125,8 +125,11 @@ std::size_t MotorLink::commandFrames(double t, const WheelSpeeds& wheels, bool e
   if (out.size() < kMaxFrames) return 0;
   WheelSpeeds w = wheels;
   if (!std::isfinite(w.left) || !std::isfinite(w.right) || estop) w = WheelSpeeds{};
-  return p_.profile == can::Profile::kODrive ? odriveFrames(t, w, estop, out)
-                                             : nativeFrames(t, w, estop, reasons, out);
+  std::size_t n = 0;
+  if (!estop && estop_sent_) n = releaseFrames(out);  // e-stop over: release the controllers
+  return n + (p_.profile == can::Profile::kODrive
+                  ? odriveFrames(t, w, estop, out.subspan(n))
+                  : nativeFrames(t, w, estop, reasons, out.subspan(n)));
 }
 
 std::size_t MotorLink::nativeFrames(double t, const WheelSpeeds& w, bool estop,
@@ -189,6 +192,21 @@ std::size_t MotorLink::odriveFrames(double t, const WheelSpeeds& w, bool estop,
     armed_request_pending_ = false;
     last_arm_t_ = t;
   }
+  return n;
+}
+
+std::size_t MotorLink::releaseFrames(std::span<can::CanFrame> out) {
+  std::size_t n = 0;
+  if (p_.profile == can::Profile::kODrive) {
+    // Our Estop left ESTOP_REQUESTED on the axes: clear it and re-arm.
+    for (std::uint8_t node : {p_.odrive_left_node, p_.odrive_right_node}) {
+      out[n++] = odrive::encode(odrive::ClearErrors{node});
+    }
+    armed_request_pending_ = true;
+  } else {
+    out[n++] = native::encode(native::EStop{false, native::kHostNode, 0});
+  }
+  estop_sent_ = false;
   return n;
 }
 

@@ -16,6 +16,9 @@
 //    Set_Controller_Mode(VELOCITY, input mode) + Set_Axis_State(CLOSED_LOOP).
 //    Every tick Set_Input_Vel per axis; while e-stopped Set_Input_Vel(0)
 //    first and, once per e-stop when odrive_send_estop, Estop per axis.
+// When the e-stop input goes from active to inactive (the supervisor was
+// reset, or it armed after start-up) the first frames of that tick release
+// the controllers: native EStop(release); ODrive Clear_Errors + re-arm.
 #pragma once
 
 #include <cstdint>
@@ -84,6 +87,7 @@ class MotorLink {
   std::size_t nativeFrames(double t, const WheelSpeeds& w, bool estop, std::uint32_t reasons,
                            std::span<can::CanFrame> out);
   std::size_t odriveFrames(double t, const WheelSpeeds& w, bool estop, std::span<can::CanFrame> out);
+  std::size_t releaseFrames(std::span<can::CanFrame> out);
   void updateOdriveSummary();
 
   MotorLinkParams p_;

@@ -7,5 +7,5 @@ pecman_add_test(can_driver_test
   SOURCES unix_bus_test.cpp
   DEPS pecman::can_driver Threads::Threads)
 pecman_add_test(motor_sim_test
-  SOURCES motor_sim_test.cpp
+  SOURCES motor_sim_test.cpp onboard_sil_test.cpp
   DEPS pecman::motor_sim pecman::onboard_core)

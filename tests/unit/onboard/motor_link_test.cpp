@@ -50,6 +50,30 @@ TEST(MotorLinkNative, CommandsHeartbeatAndEStopOrder) {
   EXPECT_EQ(native::decodeDriveControl(out[1])->command, native::DriveCommand::kClearFaults);
 }
 
+TEST(MotorLink, EStopEndingReleasesTheControllers) {
+  Frames out;
+  MotorLink nat{MotorLinkParams{}};
+  nat.commandFrames(0.0, WheelSpeeds{}, true, kReasonPoseStale, out);  // start-up hold
+  std::size_t n = nat.commandFrames(0.02, WheelSpeeds{1.0, 1.0}, false, 0, out);
+  ASSERT_GE(n, 2u);
+  const auto rel = native::decodeEStop(out[0]);
+  ASSERT_TRUE(rel.has_value());
+  EXPECT_FALSE(rel->active);
+  EXPECT_EQ(native::decodeWheelCommand(out[1])->mode, 1);
+  n = nat.commandFrames(0.04, WheelSpeeds{1.0, 1.0}, false, 0, out);
+  EXPECT_FALSE(native::decodeEStop(out[0]).has_value());  // only once
+
+  MotorLinkParams op;
+  op.profile = can::Profile::kODrive;
+  MotorLink odr(op);
+  odr.commandFrames(0.0, WheelSpeeds{}, true, 0, out);  // SetInputVel(0) x2 + Estop x2
+  n = odr.commandFrames(0.02, WheelSpeeds{}, false, 0, out);
+  ASSERT_EQ(n, 8u);  // Clear_Errors x2, Set_Input_Vel x2, mode + closed loop x2
+  EXPECT_TRUE(odrive::decodeClearErrors(out[0]).has_value());
+  EXPECT_TRUE(odrive::decodeClearErrors(out[1]).has_value());
+  EXPECT_EQ(odrive::decodeSetAxisState(out[7])->state, odrive::AxisState::kClosedLoopControl);
+}
+
 TEST(MotorLinkNative, FeedbackFromFrames) {
   MotorLink link{MotorLinkParams{}};
   EXPECT_EQ(link.feedback().heartbeat_t, kNever);
