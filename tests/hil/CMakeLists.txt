@@ -81,6 +81,7 @@ pecman_hil_scenario(selftest_fail EXPECT_RC 7)
 if(TARGET pecman-cantest)
   pecman_hil_scenario(pecman_cantest CROSS)
 endif()
+pecman_hil_scenario(dds_loopback CROSS)  # CROSS: needs cyclonedds-dev:arm64
 if(TARGET pecman-motor-sim AND TARGET pecman-canutil)
   pecman_hil_scenario(motor_sim_heartbeat CROSS)
 endif()

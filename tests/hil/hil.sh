@@ -63,8 +63,11 @@ hil_guest() {
   mkdir -p "$b"
   exec 7>"$b.lock"
   flock 7
-  if [ ! -f "$b/build.ninja" ]; then
-    cmake -S "$HIL_DIR/guest" -B "$b" "${args[@]}" >/dev/null || die "configuring $b failed"
+  # Configure again when Cyclone DDS was missing last time (pecman-hil-dds is
+  # built only with it; `pecman cross` installs the arm64 one).
+  if [ ! -f "$b/build.ninja" ] || grep -q '^CycloneDDS_DIR:PATH=.*NOTFOUND' "$b/CMakeCache.txt"; then
+    cmake -S "$HIL_DIR/guest" -B "$b" "${args[@]}" -UCycloneDDS_DIR >/dev/null ||
+      die "configuring $b failed"
   fi
   cmake --build "$b" >/dev/null || die "building the guest programs in $b failed"
   flock -u 7
@@ -116,11 +119,10 @@ hil_stage() {
   done
   [ "$mode" = vm ] || return 0
   # Shared libraries of the staged programs beyond the initramfs' base set.
-  local bins=("$run"/bin/*) name path base_re
+  local bins=("$run"/bin/*) name path
   [ -e "${bins[0]}" ] || return 0
-  base_re="^($(IFS='|'; echo "${HIL_BASE_LIBS[*]}" | sed 's/\./\\./g'))$"
   while IFS=$'\t' read -r name path; do
-    [[ "$name" =~ $base_re ]] && continue
+    [[ " ${HIL_BASE_LIBS[*]} " == *" $name "* ]] && continue
     [ "$path" != not-found ] || die "library $name (needed by $(basename "$scen")'s binaries) not found"
     cp -L "$path" "$run/lib/$name"
   done < <("$ROOT/cross/elf-needed.sh" -L "$ROOT/build/aarch64/_deps/root/usr/lib/$HIL_TRIPLE" \
@@ -191,9 +193,12 @@ hil_run() {
   local mode
   mode=$(hil_mode "$mode_opt")
   if [ "$mode" = vm ]; then
-    hil_image
+    hil_current_image
+    hil_guest
     bindirs+=("$ROOT/build/aarch64/bin" "$ROOT/build/hil-guest-aarch64/bin")
   else
+    hil_guest native
+    command -v candump >/dev/null || pecman_install can-utils
     bindirs+=("${nativedirs[@]}" "$ROOT/build/hil-guest-host/bin")
   fi
   hil_stage "$out" "$mode" "$scen" "${bindirs[@]}"
@@ -210,7 +215,10 @@ hil_run() {
   if [ $rc -eq 124 ] || [ $rc -eq 137 ]; then
     log "scenario $name: timed out after ${t}s"; return 124
   fi
-  [ -n "$result" ] || { log "scenario $name: no RESULT line (guest crashed or hung; rc $rc)"; return 125; }
+  if [ -z "$result" ]; then
+    log "scenario $name: no RESULT line (exit status $rc; in vm mode: the guest crashed or hung)"
+    return 125
+  fi
   local pat f found
   for pat in $(hil_header "$scen" artifacts); do
     found=0

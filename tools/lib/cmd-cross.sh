@@ -21,12 +21,14 @@ cross_arm64_arch() {
 
 # Unpack PECMAN_CROSS_EXTRACT into build/aarch64/_deps/root (once per version set).
 cross_extract() {
-  local deps=$ROOT/build/aarch64/_deps p v want="" f
+  local deps=$ROOT/build/aarch64/_deps p want f
   [ ${#PECMAN_CROSS_EXTRACT[@]} -gt 0 ] || return 0
+  # One apt-cache call (each one parses every list: seconds without pkgcache).
+  want=$(apt-cache policy "${PECMAN_CROSS_EXTRACT[@]}" 2>/dev/null |
+         awk '/^[^ ].*:$/ {p = substr($0, 1, length($0) - 1)}
+              /^ +Candidate:/ && $2 != "(none)" {printf "%s=%s ", p, $2}')
   for p in "${PECMAN_CROSS_EXTRACT[@]}"; do
-    v=$(apt-cache policy "$p" | awk '/Candidate:/ {print $2; exit}')
-    [ -n "$v" ] && [ "$v" != "(none)" ] || die "cross: apt does not know $p"
-    want+="$p=$v "
+    [[ " $want" == *" $p="* ]] || die "cross: apt knows no candidate for $p"
   done
   [ "$(cat "$deps/stamp" 2>/dev/null)" = "$want" ] && return 0
   log "unpacking ${PECMAN_CROSS_EXTRACT[*]} into $deps/root"

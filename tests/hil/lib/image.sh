@@ -37,25 +37,32 @@ hil_ensure_arm64_arch() {
     log "adding the arm64 architecture to dpkg/apt (multiarch)"
     as_root dpkg --add-architecture arm64 || die "dpkg --add-architecture arm64 failed"
     as_root apt-get update -qq || die "apt-get update failed"
-  elif ! apt-cache show linux-image-arm64:arm64 >/dev/null 2>&1; then
-    as_root apt-get update -qq || die "apt-get update failed"
-  fi
+  fi  # lists without arm64 packages: hil_image's failed hil_resolve updates them
 }
 
-hil_candidate() {  # PKG -> candidate version, empty if unknown
-  apt-cache policy "$1" 2>/dev/null | awk '/Candidate:/ {print $2; exit}' | grep -v '(none)' || true
-}
-
-# Sets HIL_KPKG, HIL_KVER, HIL_BBVER, HIL_CUVER from the apt lists.
+# Sets HIL_KPKG (the kernel package linux-image-arm64:arm64 depends on),
+# HIL_KVER, HIL_BBVER, HIL_CUVER from the apt lists, with one apt-cache call
+# (each call parses all lists: seconds on a Docker-style apt without pkgcache).
 hil_resolve() {
-  HIL_KPKG=$(apt-cache depends linux-image-arm64:arm64 2>/dev/null |
-             awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
-  [ -n "$HIL_KPKG" ] || return 1
-  case "$HIL_KPKG" in *:arm64) ;; *) HIL_KPKG=$HIL_KPKG:arm64 ;; esac
-  HIL_KVER=$(hil_candidate "$HIL_KPKG")
-  HIL_BBVER=$(hil_candidate busybox-static:arm64)
-  HIL_CUVER=$(hil_candidate can-utils:arm64)
-  [ -n "$HIL_KVER" ] && [ -n "$HIL_BBVER" ] && [ -n "$HIL_CUVER" ]
+  local line
+  line=$(apt-cache show --no-all-versions linux-image-arm64:arm64 busybox-static:arm64 \
+           can-utils:arm64 2>/dev/null | awk '
+    /^Package:/ { p = $2 }
+    /^Version:/ { v[p] = $2 }
+    /^Depends:/ && p == "linux-image-arm64" {
+      if (match($0, /linux-image-[0-9][^ ,]*( \(= [^)]*\))?/)) dep = substr($0, RSTART, RLENGTH)
+    }
+    END {
+      n = split(dep, a, " "); kv = (n >= 3) ? a[3] : "-"; sub(/\)$/, "", kv)
+      print a[1], kv, v["busybox-static"], v["can-utils"]
+    }') || return 1
+  read -r HIL_KPKG HIL_KVER HIL_BBVER HIL_CUVER <<< "$line"
+  [ -n "$HIL_KPKG" ] && [ -n "$HIL_CUVER" ] || return 1
+  HIL_KPKG=${HIL_KPKG%:arm64}:arm64
+  if [ "$HIL_KVER" = - ]; then  # no "(= version)" in the Depends: ask for the candidate
+    HIL_KVER=$(apt-cache policy "$HIL_KPKG" | awk '/Candidate:/ {print $2; exit}')
+  fi
+  [ -n "$HIL_KVER" ] && [ "$HIL_KVER" != "(none)" ]
 }
 
 hil_download() {  # into $CACHE/debs; a failure refreshes the apt lists once
@@ -157,17 +164,27 @@ hil_prune() {  # drop images and .debs of other versions
   done
 }
 
-# hil_image: make sure the current image exists; sets HIL_IMG.
+hil_lock() { mkdir -p "$CACHE"; exec 8>"$CACHE/.lock"; flock 8; }
+hil_unlock() { flock -u 8; exec 8>&-; }
+
+# The initramfs from $HIL_IMG/initramfs + init.sh + base libraries, rebuilt
+# when its stamp differs (no apt involved). Call with the lock held.
+hil_initrd() {
+  if [ "$(cat "$HIL_IMG/initrd.stamp" 2>/dev/null)" != "$(hil_initrd_key "$HIL_IMG")" ]; then
+    hil_build_initrd "$HIL_IMG"
+    hil_initrd_key "$HIL_IMG" > "$HIL_IMG/initrd.stamp"
+  fi
+}
+
+# hil_image: resolve the current package versions, fetch and unpack what
+# changed, (re)build the initramfs; sets HIL_IMG.
 hil_image() {
   hil_need_host_tools
   hil_ensure_arm64_arch
-  mkdir -p "$CACHE"
-  exec 8>"$CACHE/.lock"
-  flock 8
+  hil_lock
   hil_resolve || { as_root apt-get update -qq; hil_resolve; } ||
     die "cannot resolve linux-image-arm64:arm64, busybox-static:arm64, can-utils:arm64 with apt-cache"
-  local vers=${HIL_KVER//:/_}
-  HIL_IMG="$CACHE/img-${HIL_KPKG%:arm64}_$vers"
+  HIL_IMG="$CACHE/img-${HIL_KPKG%:arm64}_${HIL_KVER//:/_}"
   local root_key
   root_key="kernel=$HIL_KPKG=$HIL_KVER busybox=$HIL_BBVER can-utils=$HIL_CUVER modules=${HIL_MODULES[*]} canutils=${HIL_CANUTILS[*]}"
   mkdir -p "$HIL_IMG"
@@ -177,11 +194,21 @@ hil_image() {
     hil_unpack "$HIL_IMG"
     echo "$root_key" > "$HIL_IMG/root.stamp"
   fi
-  if [ "$(cat "$HIL_IMG/initrd.stamp" 2>/dev/null)" != "$(hil_initrd_key "$HIL_IMG")" ]; then
-    hil_build_initrd "$HIL_IMG"
-    hil_initrd_key "$HIL_IMG" > "$HIL_IMG/initrd.stamp"
-  fi
+  hil_initrd
   hil_prune "$HIL_IMG"
-  flock -u 8
-  exec 8>&-
+  hil_unlock
+}
+
+# hil_current_image: the image `hil_image` made last (scenario runs do not ask
+# apt again; `hil.sh setup`, the ctest fixture, does), else hil_image.
+hil_current_image() {
+  HIL_IMG=$(ls -dt "$CACHE"/img-* 2>/dev/null | head -n 1 || true)
+  if [ -z "$HIL_IMG" ] || [ ! -f "$HIL_IMG/root.stamp" ] || [ ! -f "$HIL_IMG/vmlinuz" ]; then
+    hil_image
+    return
+  fi
+  hil_need_host_tools
+  hil_lock
+  hil_initrd
+  hil_unlock
 }
