@@ -1,7 +1,7 @@
 # pecman::can_driver: SocketCAN and the Unix-datagram virtual bus.
 pecman_add_library(can_driver
-  SOURCES can_bus.cpp socketcan_bus.cpp unix_bus.cpp
-  DEPS pecman::can pecman::core)
+  SOURCES can_bus.cpp socketcan_bus.cpp unix_bus.cpp can_rx_loop.cpp
+  DEPS pecman::can pecman::core pecman::onboard_core)
 
 # Standalone SocketCAN check for a host/VM with vcan. Built, not registered
 # with ctest (this CI host's kernel has no CAN); the HIL suite runs it.

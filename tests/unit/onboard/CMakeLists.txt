@@ -4,7 +4,7 @@ pecman_add_test(onboard_core_test
           stop_zone_test.cpp motor_link_test.cpp control_core_test.cpp spsc_ring_test.cpp
   DEPS pecman::onboard_core Threads::Threads)
 pecman_add_test(can_driver_test
-  SOURCES unix_bus_test.cpp
+  SOURCES unix_bus_test.cpp can_rx_loop_test.cpp
   DEPS pecman::can_driver Threads::Threads)
 pecman_add_test(motor_sim_test
   SOURCES motor_sim_test.cpp onboard_sil_test.cpp
