@@ -1,0 +1,147 @@
+// Simulation: the PECMAN multi-agent loop (Δt = 0.05 s).
+//
+// Per step: (1) LiDAR: every agent casts rays; walls, pedestrians and other
+// robots occlude; the wall portions actually hit and not yet known enter the
+// agent's map. (2) Shared perception: new portions are broadcast to every
+// agent (shared mode) or stay with their finder (independent mode).
+// (3) Repair: each agent's planner repairs for new walls (strategy) and
+// morphs for dynamic obstacles (pedestrians and the other robots it sees).
+// (4) Corridor coordination (an optional CorridorLayer: King/flee/push).
+// Then agents move (holonomic pure pursuit at their speed) and pedestrians
+// walk; every motion is checked against the true map: a robot never moves
+// through a wall — the step is refused and counted as a collision.
+//
+// Deterministic: the same scenario, config and seed give bit-identical
+// results (timings aside, which are measured with the injected clock).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "central/planner/planner.hpp"
+#include "shared/core/clock.hpp"
+#include "tools/sim/corridor_layer.hpp"
+#include "tools/sim/scenario.hpp"
+
+namespace pecman::sim {
+
+struct SimConfig {
+  planner::Strategy strategy = planner::Strategy::kLazyEager;
+  bool shared = true;            ///< shared perception (false: independent)
+  int pedestrians = 30;
+  double dt = 0.05;              ///< [s]
+  double time_limit = 600.0;     ///< [s] per trial
+  double robot_radius = 0.5;     ///< [m]
+  double robot_speed = 2.5;      ///< [m/s]
+  double sensor_range = 10.0;    ///< LiDAR range r_s [m]
+  int lidar_rays = 180;          ///< over 360 degrees
+  double ped_radius = 0.3;       ///< [m]
+  double ped_speed_min = 0.5;    ///< [m/s]
+  double ped_speed_max = 2.0;    ///< [m/s]
+  double goal_tolerance = 0.5;   ///< [m]
+  double lookahead = 1.0;        ///< pure-pursuit carrot distance [m]
+  double min_piece = 0.05;       ///< shortest new wall portion that is reported [m]
+  std::uint64_t seed = 1;        ///< pedestrians and planner sampling
+  planner::Params planner;       ///< base planner parameters (iterations/step from the scenario)
+};
+
+struct AgentResult {
+  bool reached = false;
+  double time_s = 0.0;           ///< time to reach the goal (time limit if not reached)
+  double distance_m = 0.0;
+  int rebuilds = 0;              ///< full rebuilds (the paper's "rebuilds")
+  int replans = 0;               ///< dynamic morphs
+  int static_repairs = 0;
+  int static_skipped = 0;
+  double replan_ms = 0.0;        ///< planner time in calls that changed the tree
+  int wall_collisions = 0;       ///< motion steps refused by a true wall
+  int ped_collisions = 0;        ///< steps in contact with a pedestrian
+  int robot_collisions = 0;      ///< steps in contact with another robot
+  int walls_discovered = 0;      ///< wall portions found by its own LiDAR
+  int walls_received = 0;        ///< wall portions received from teammates
+  int stopped_steps = 0;         ///< steps without a valid path
+};
+
+struct TrialResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string strategy;
+  std::string mode;              ///< "shared" or "independent"
+  bool success = false;          ///< every agent reached its goal in time
+  double team_time_s = 0.0;      ///< max_i T_i
+  std::vector<AgentResult> agents;
+  int rebuilds = 0;
+  int replans = 0;
+  double replan_ms_total = 0.0;
+  int collisions = 0;            ///< wall collisions (all agents)
+  int ped_collisions = 0;
+  int robot_collisions = 0;
+  int steps = 0;
+  double wall_ms = 0.0;          ///< wall-clock time of the trial
+};
+
+/// What the simulator exposes for rendering and tests.
+struct Pedestrian {
+  core::Vec2 pos{0.0, 0.0};
+  core::Vec2 vel{0.0, 0.0};
+  core::Vec2 waypoint{0.0, 0.0};
+  double speed = 1.0;
+};
+
+class Simulation {
+ public:
+  Simulation(Scenario scenario, const SimConfig& config, const core::Clock* clock = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Optional Phase 4 layer (not owned; nullptr = none).
+  void setCorridorLayer(CorridorLayer* layer) { layer_ = layer; }
+
+  /// Advances one step. Returns false when the trial is over.
+  bool step();
+  /// Runs to the end and returns the result.
+  TrialResult run();
+  TrialResult result() const;
+
+  // ---- state for rendering and tests ----
+  double time() const { return time_; }
+  bool finished() const { return finished_; }
+  const Scenario& scenario() const { return scenario_; }
+  const SimConfig& config() const { return config_; }
+  std::size_t agentCount() const;
+  core::Vec2 agentPos(std::size_t i) const;
+  const planner::Planner& planner(std::size_t i) const;
+  const std::vector<core::Vec2>& lidarHits(std::size_t i) const;  ///< last scan's hit points
+  const core::CoordCommand& command(std::size_t i) const;
+  const std::vector<Pedestrian>& pedestrians() const { return peds_; }
+
+ private:
+  struct Agent;
+  void scanAndShare();
+  void repair();
+  void coordinate();
+  void move();
+  void movePedestrians();
+  bool allDone() const;
+
+  Scenario scenario_;
+  SimConfig config_;
+  const core::Clock* clock_;
+  CorridorLayer* layer_ = nullptr;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<Pedestrian> peds_;
+  core::Rng world_rng_;
+  double time_ = 0.0;
+  int steps_ = 0;
+  bool finished_ = false;
+  double wall_ms_ = 0.0;
+};
+
+/// Convenience: build, run, return.
+TrialResult runTrial(Scenario scenario, const SimConfig& config, const core::Clock* clock,
+                     CorridorLayer* layer = nullptr);
+
+}  // namespace pecman::sim
