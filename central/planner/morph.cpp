@@ -484,6 +484,7 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
   for (int guard = 0; guard < 12; ++guard) {
     e = extract(robot, path_);
     if (e == Extract::kOk) {
+      rebuild_futile_ = false;
       if (improved || !(hot || sampled)) break;
       improved = true;  // the path runs through a freshly joined subtree
       improvePath();
@@ -498,7 +499,7 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
       }
       if (!rebuilt && !rebuild_futile_) {
         rebuilt = true;
-        forceRebuild();
+        forceRebuild(true);
         continue;
       }
       break;
@@ -509,15 +510,19 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
       pruneZones(rep);
     } else if (!hot) {
       hot = true;
-      const Vec2 centre = core::dist(block_point_, robot) <= params_.lsr_dynamic ? block_point_ : robot;
-      if (hotNodeRepair(robot, centre, params_.lsr_dynamic)) ++rep.reconnections;
+      // After a static repair in this call the robot may be cut off by walls:
+      // search as far as the static LSR.
+      const double lsr = static_done ? std::max(params_.lsr_dynamic, params_.lsr_static)
+                                     : params_.lsr_dynamic;
+      const Vec2 centre = core::dist(block_point_, robot) <= lsr ? block_point_ : robot;
+      if (hotNodeRepair(robot, centre, lsr)) ++rep.reconnections;
     } else if (!sampled) {
       sampled = true;
       rep.samples = fallbackSamples(robot);
-    } else if (zones_.empty() && !rebuilt && !rebuild_futile_) {
-      // Nothing dynamic in the way: the tree is cut off statically.
+    } else if (!rebuilt && !rebuild_futile_) {
+      // Repairs failed: the tree is cut off (walls, or walls and people).
       rebuilt = true;
-      forceRebuild();
+      forceRebuild(false);
     } else {
       break;
     }

@@ -89,6 +89,8 @@ struct MorphReport {
 struct Counters {
   int rebuilds = 0;           ///< full rebuilds (strategy Full, or forced by invalid edges)
   int forced_rebuilds = 0;    ///< of those, forced by lazily left invalid edges / failed repair
+  int rebuilds_static_bite = 0;   ///< forced: a lazily left invalid edge on the repaired path
+  int rebuilds_disconnected = 0;  ///< forced: no repair could reconnect the robot
   int replans = 0;            ///< dynamic morphs (path invalid in the LRZ)
   int static_repairs = 0;     ///< static repairs performed (not skipped)
   int static_skipped = 0;     ///< lazy strategy decided the path was not blocked
@@ -171,7 +173,7 @@ class Planner {
   void deleteNodeInWall(NodeId n, RepairReport& rep);
   void reconnectOrphans(Vec2 robot, RepairReport& rep);
   bool handleStaticBlock(Vec2 robot, const Path& blocked, RepairReport& rep);
-  void forceRebuild();
+  void forceRebuild(bool bite);
 
   // morph.cpp
   void computeZones(std::span<const Obstacle> obstacles, Vec2 robot, double robot_speed);

@@ -112,9 +112,10 @@ void Planner::reconnectOrphans(Vec2 robot, RepairReport& rep) {
   }
 }
 
-void Planner::forceRebuild() {
+void Planner::forceRebuild(bool bite) {
   rebuild();
   ++counters_.forced_rebuilds;
+  ++(bite ? counters_.rebuilds_static_bite : counters_.rebuilds_disconnected);
 }
 
 bool Planner::handleStaticBlock(Vec2 robot, const Path& blocked, RepairReport& rep) {
@@ -186,7 +187,7 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
     e = extract(robot, path_);
   }
   if (e == Extract::kStaticBlocked || e == Extract::kNoAttach) {
-    forceRebuild();
+    forceRebuild(e == Extract::kStaticBlocked);
     rep.rebuild = true;
     e = extract(robot, path_);
     if (e != Extract::kOk && e != Extract::kDynamicBlocked) rebuild_futile_ = true;
@@ -196,6 +197,7 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
     e = extract(robot, path_);
   }
   rep.path_found = (e == Extract::kOk);
+  if (rep.path_found) rebuild_futile_ = false;
   if (!rep.path_found) path_ = Path{};
   rep.micros = sw.elapsedMicros();
   if (!rep.skipped) counters_.replan_micros += rep.micros;

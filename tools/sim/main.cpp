@@ -20,6 +20,7 @@ const Command kCommands[] = {
      "grow a goal-rooted RRT* tree on a walls file and print the path"},
     {"smart-bench", pecman::tools::cmdSmartBench,
      "single-robot SMART benchmark: 15 moving discs in a 32 m room"},
+    {"run", pecman::tools::cmdRun, "one multi-agent trial (scenario, real map or walls file)"},
     {"corridor", pecman::tools::cmdCorridor,
      "narrow-corridor stress test: King sequencing vs the ORCA baseline"},
 };

@@ -1,0 +1,223 @@
+// The seven procedural floor plans of PECMAN Table I, cross-mode agents and
+// the solvability check.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "tools/sim/layout.hpp"
+#include "tools/sim/scenario.hpp"
+#include "tools/sim/scenario_plans.hpp"
+
+namespace pecman::sim {
+
+using core::Vec2;
+
+const std::vector<ScenarioSpec>& scenarioSpecs() {
+  // name, size [m], walls, RRT* iterations, step [m], agents (Table I).
+  static const std::vector<ScenarioSpec> specs = {
+      {"building", 32, 41, 5000, 1.0, 4},     {"office", 32, 42, 5000, 1.0, 4},
+      {"warehouse", 32, 28, 5000, 1.0, 4},    {"hospital", 96, 200, 30000, 1.5, 4},
+      {"airport", 160, 250, 50000, 2.0, 4},   {"campus", 128, 300, 80000, 1.5, 4},
+      {"university", 192, 400, 160000, 1.5, 4},
+  };
+  return specs;
+}
+
+const ScenarioSpec* findScenario(const std::string& name) {
+  for (const ScenarioSpec& s : scenarioSpecs()) {
+    if (name == s.name) return &s;
+  }
+  return nullptr;
+}
+
+namespace {
+
+// Free space for a disc of `radius`, rasterised at `res`: every wall dilated
+// by the radius (half a cell of slack) is blocked.
+struct FreeGrid {
+  FreeGrid(const core::WallMap& map, double radius, double resolution)
+      : box(map.bounds()), res(resolution) {
+    nx = std::max(1, static_cast<int>(std::ceil(box.width() / res)));
+    ny = std::max(1, static_cast<int>(std::ceil(box.height() / res)));
+    blocked.assign(static_cast<std::size_t>(nx) * ny, 0);
+    const double reach = radius + 0.5 * res;
+    for (const core::Segment& w : map.walls()) {
+      const int x0 = clampX(std::min(w.a.x(), w.b.x()) - reach), x1 = clampX(std::max(w.a.x(), w.b.x()) + reach);
+      const int y0 = clampY(std::min(w.a.y(), w.b.y()) - reach), y1 = clampY(std::max(w.a.y(), w.b.y()) + reach);
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          if (core::pointSegmentDistance(centre(x, y), w) < radius) blocked[index(x, y)] = 1;
+        }
+      }
+    }
+    // A disc must also stay inside the bounds.
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) {
+        if (!box.contains(centre(x, y), -radius)) blocked[index(x, y)] = 1;
+      }
+    }
+  }
+  int clampX(double v) const { return std::clamp(static_cast<int>((v - box.min.x()) / res), 0, nx - 1); }
+  int clampY(double v) const { return std::clamp(static_cast<int>((v - box.min.y()) / res), 0, ny - 1); }
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * nx + x; }
+  std::size_t cellOf(Vec2 p) const { return index(clampX(p.x()), clampY(p.y())); }
+  Vec2 centre(int x, int y) const { return Vec2(box.min.x() + (x + 0.5) * res, box.min.y() + (y + 0.5) * res); }
+  Vec2 centre(std::size_t i) const { return centre(static_cast<int>(i % nx), static_cast<int>(i / nx)); }
+  /// Labels 4-connected free components (0 = blocked); returns the count.
+  int label(std::vector<int>& comp) const {
+    comp.assign(blocked.size(), 0);
+    int n = 0;
+    std::deque<std::size_t> q;
+    for (std::size_t s = 0; s < blocked.size(); ++s) {
+      if (blocked[s] || comp[s]) continue;
+      comp[s] = ++n;
+      q.push_back(s);
+      while (!q.empty()) {
+        const std::size_t i = q.front();
+        q.pop_front();
+        const int x = static_cast<int>(i % nx), y = static_cast<int>(i / nx);
+        const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int u = x + dx[k], v = y + dy[k];
+          if (u < 0 || v < 0 || u >= nx || v >= ny) continue;
+          const std::size_t j = index(u, v);
+          if (blocked[j] || comp[j]) continue;
+          comp[j] = n;
+          q.push_back(j);
+        }
+      }
+    }
+    return n;
+  }
+  core::Box box;
+  double res;
+  int nx = 1, ny = 1;
+  std::vector<std::uint8_t> blocked;
+};
+
+}  // namespace
+
+bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, double resolution) {
+  const FreeGrid g(map, radius, resolution);
+  const std::size_t s = g.cellOf(from), t = g.cellOf(to);
+  if (g.blocked[s] || g.blocked[t]) return false;
+  std::vector<int> comp;
+  g.label(comp);
+  return comp[s] == comp[t];
+}
+
+core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, int agents,
+                                       std::uint64_t seed, const std::vector<Vec2>& starts,
+                                       const std::vector<Vec2>& goals, double robot_radius,
+                                       std::optional<int> iterations) {
+  Scenario s;
+  s.name = std::move(name);
+  const double area = walls.bounds().width() * walls.bounds().height();
+  // Table I density: 5K iterations on 32 x 32 m; 1 m step, 1.5 m on big maps.
+  s.iterations = iterations ? *iterations
+                            : static_cast<int>(std::clamp(5000.0 * area / 1024.0, 3000.0, 160000.0));
+  s.step = area > 4000.0 ? 1.5 : 1.0;
+  s.walls = std::move(walls);
+  const double res = std::max(0.1, std::sqrt(area / 4e6));
+  const FreeGrid g(s.walls, robot_radius, res);
+  std::vector<int> comp;
+  const int ncomp = g.label(comp);
+  if (!starts.empty()) {
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const std::string which = "agent " + std::to_string(i);
+      for (const auto& [p, what] : {std::pair{starts[i], "start"}, std::pair{goals[i], "goal"}}) {
+        if (!s.walls.bounds().contains(p)) return core::makeError(which + " " + what + " lies outside the map");
+        if (g.blocked[g.cellOf(p)]) return core::makeError(which + " " + what + " lies in or next to a wall");
+      }
+      if (comp[g.cellOf(starts[i])] != comp[g.cellOf(goals[i])]) {
+        return core::makeError(which + ": the goal cannot be reached from the start");
+      }
+    }
+    s.starts = starts;
+    s.goals = goals;
+    return s;
+  }
+  // Automatic: start/goal pairs in the largest free component, far apart.
+  std::vector<std::size_t> size(static_cast<std::size_t>(ncomp) + 1, 0);
+  for (int c : comp) ++size[static_cast<std::size_t>(c)];
+  std::size_t largest = 0;
+  for (std::size_t c = 1; c < size.size(); ++c) {
+    if (size[c] > size[largest] || largest == 0) largest = c;
+  }
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < comp.size(); ++i) {
+    if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) cells.push_back(i);
+  }
+  if (cells.size() < 2) return core::makeError("the map has no free space for a robot of radius " + std::to_string(robot_radius) + " m");
+  core::Rng rng(seed ^ 0xA11CE);
+  for (int i = 0; i < agents; ++i) {
+    const Vec2 a = g.centre(cells[rng.below(cells.size())]);
+    Vec2 best = a;
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 b = g.centre(cells[rng.below(cells.size())]);
+      if (core::dist(a, b) > core::dist(a, best)) best = b;
+    }
+    s.starts.push_back(a);
+    s.goals.push_back(best);
+  }
+  return s;
+}
+
+namespace {
+
+// Cross mode: agent i starts in a corner, its goal is the opposite corner.
+// A corner point that is too close to a wall is moved inwards along the
+// diagonal until it is free.
+void crossMode(Scenario& s, int agents, double radius) {
+  const double w = s.walls.bounds().width(), h = s.walls.bounds().height();
+  const Vec2 corners[4] = {Vec2(2, 2), Vec2(w - 2, h - 2), Vec2(2, h - 2), Vec2(w - 2, 2)};
+  const Vec2 centre(w / 2, h / 2);
+  auto freeNear = [&](Vec2 p) {
+    for (int k = 0; k < 200; ++k) {
+      if (s.walls.pointClear(p, radius + 0.3)) return p;
+      p += (centre - p).normalized() * 0.25;
+    }
+    return p;
+  };
+  s.starts.clear();
+  s.goals.clear();
+  const int opposite[4] = {1, 0, 3, 2};
+  for (int i = 0; i < agents; ++i) {
+    s.starts.push_back(freeNear(corners[i]));
+    s.goals.push_back(freeNear(corners[opposite[i]]));
+  }
+}
+
+}  // namespace
+
+core::Result<Scenario> generateScenario(const std::string& name, std::uint64_t seed, int agents,
+                                        double robot_radius) {
+  const ScenarioSpec* spec = findScenario(name);
+  if (!spec) {
+    std::string names;
+    for (const auto& s : scenarioSpecs()) names += std::string(names.empty() ? "" : ", ") + s.name;
+    return core::makeError("unknown scenario '" + name + "': expected one of " + names);
+  }
+  if (agents < 1 || agents > spec->max_agents) {
+    return core::makeError("scenario " + name + " supports 1.." + std::to_string(spec->max_agents) +
+                           " agents, got " + std::to_string(agents));
+  }
+  core::Rng rng(seed * 0x9E3779B97F4A7C15ULL + 0xC0FFEE);
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    Layout layout = buildPlan(*spec, rng);
+    if (layout.count() != static_cast<std::size_t>(spec->walls)) continue;
+    Scenario s;
+    s.name = spec->name;
+    s.walls = layout.toWallMap();
+    s.iterations = spec->iterations;
+    s.step = spec->step;
+    crossMode(s, agents, robot_radius);
+    bool ok = true;
+    for (int i = 0; i < agents && ok; ++i) ok = reachable(s.walls, s.starts[i], s.goals[i], robot_radius);
+    if (ok) return s;
+  }
+  return core::makeError("could not generate a solvable " + name + " layout for seed " +
+                         std::to_string(seed));
+}
+
+}  // namespace pecman::sim

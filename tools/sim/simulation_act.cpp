@@ -1,0 +1,188 @@
+// Phases 3 and 4 and the motion of agents and pedestrians.
+#include <algorithm>
+#include <cmath>
+
+#include "tools/sim/path_follow.hpp"
+#include "tools/sim/simulation_agent.hpp"
+
+namespace pecman::sim {
+
+void nextPedestrianLeg(Pedestrian& p, const core::WallMap& walls, const SimConfig& cfg,
+                       core::Rng& rng) {
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const double a = rng.uniform(0.0, 2.0 * M_PI);
+    const double d = rng.uniform(1.0, 10.0);
+    const Vec2 w = p.pos + d * Vec2(std::cos(a), std::sin(a));
+    if (!walls.bounds().contains(w, -cfg.ped_radius)) continue;
+    if (!walls.segmentClear(p.pos, w, cfg.ped_radius)) continue;
+    p.waypoint = w;
+    p.speed = rng.uniform(cfg.ped_speed_min, cfg.ped_speed_max);
+    return;
+  }
+  p.waypoint = p.pos;
+}
+
+void Simulation::repair() {
+  std::vector<planner::Obstacle> obs;
+  for (auto& ap : agents_) {
+    Agent& a = *ap;
+    if (a.done) continue;
+    if (!a.new_walls.empty()) {
+      a.planner->onWalls(a.new_walls, a.pos);
+      a.new_walls.clear();
+    }
+    // The King ignores the other robots; everyone else treats them (and the
+    // pedestrians) as dynamic obstacles.
+    obs = a.seen_peds;
+    if (a.cmd.mode != core::CoordMode::kKing) obs.insert(obs.end(), a.seen_robots.begin(), a.seen_robots.end());
+    const planner::MorphReport m = a.planner->onObstacles(obs, a.pos, config_.robot_speed);
+    if (m.stopped) ++a.res.stopped_steps;
+    a.path = a.planner->currentPath().points;
+  }
+}
+
+void Simulation::coordinate() {
+  if (!layer_) return;
+  std::vector<AgentView> views;
+  views.reserve(agents_.size());
+  for (const auto& ap : agents_) {
+    const Agent& a = *ap;
+    AgentView v;
+    v.id = a.id;
+    v.pos = a.pos;
+    v.vel = a.vel;
+    v.goal = a.goal;
+    v.radius = config_.robot_radius;
+    v.max_speed = config_.robot_speed;
+    v.active = !a.done;
+    v.path = &a.path;
+    v.known = &a.planner->map();
+    double len = 0.0;
+    for (std::size_t i = 0; i + 1 < a.path.size(); ++i) len += core::dist(a.path[i], a.path[i + 1]);
+    v.dist_to_goal = a.path.size() >= 2 ? len : core::dist(a.pos, a.goal);
+    views.push_back(v);
+  }
+  std::vector<core::CoordCommand> cmds(agents_.size());
+  layer_->step(time_, config_.dt, views, scenario_.walls, cmds);
+  for (std::size_t i = 0; i < agents_.size(); ++i) agents_[i]->cmd = cmds[i];
+}
+
+void Simulation::move() {
+  const core::WallMap& truth = scenario_.walls;
+  const double r = config_.robot_radius;
+  const double v = config_.robot_speed;
+  const double dt = config_.dt;
+  for (auto& ap : agents_) {
+    Agent& a = *ap;
+    if (a.done) {
+      a.vel = Vec2(0, 0);
+      continue;
+    }
+    const Vec2 old = a.pos;
+    Vec2 target = a.pos;
+    switch (a.cmd.mode) {
+      case core::CoordMode::kFollow:
+      case core::CoordMode::kKing:
+        // Pure pursuit of the carrot one step ahead on the path.
+        if (a.path.size() >= 2) target = advanceAlong(a.path, v * dt);
+        break;
+      case core::CoordMode::kFlee: {
+        const double speed = a.cmd.max_speed > 0.0 ? std::min(a.cmd.max_speed, v) : v;
+        const Vec2 d = a.cmd.target - a.pos;
+        const double len = d.norm();
+        target = len <= speed * dt ? a.cmd.target : Vec2(a.pos + d / len * speed * dt);
+        break;
+      }
+      case core::CoordMode::kPushed:
+        target = a.cmd.target;
+        break;
+      case core::CoordMode::kHold:
+        break;
+    }
+    if (target != a.pos) {
+      // Physics: a robot never moves through (or into) a real wall.
+      if (truth.segmentClear(a.pos, target, 0.98 * r)) {
+        a.res.distance_m += core::dist(a.pos, target);
+        a.pos = target;
+      } else {
+        ++a.res.wall_collisions;
+      }
+    }
+    a.vel = (a.pos - old) / dt;
+    if (core::dist(a.pos, a.goal) <= config_.goal_tolerance) {
+      a.done = true;
+      a.res.reached = true;
+      a.res.time_s = time_ + dt;
+    }
+  }
+  // Contacts (robots stay physically present at their goals).
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = *agents_[i];
+    for (std::size_t j = i + 1; j < agents_.size(); ++j) {
+      if (core::dist(a.pos, agents_[j]->pos) < 2.0 * r - 1e-9) {
+        ++a.res.robot_collisions;
+        ++agents_[j]->res.robot_collisions;
+      }
+    }
+    if (a.done && a.res.time_s < time_) continue;  // parked: pedestrians walk around it
+    for (const Pedestrian& p : peds_) {
+      if (core::dist(a.pos, p.pos) < r + config_.ped_radius - 1e-9) ++a.res.ped_collisions;
+    }
+  }
+}
+
+void Simulation::movePedestrians() {
+  const core::WallMap& truth = scenario_.walls;
+  const double pr = config_.ped_radius;
+  for (Pedestrian& p : peds_) {
+    if (core::dist(p.pos, p.waypoint) < 0.2) nextPedestrianLeg(p, truth, config_, world_rng_);
+    const Vec2 d = p.waypoint - p.pos;
+    const double len = d.norm();
+    if (len < 1e-9) {
+      p.vel = Vec2(0, 0);
+      continue;
+    }
+    const double stepd = std::min(len, p.speed * config_.dt);
+    const Vec2 next = p.pos + d / len * stepd;
+    if (truth.segmentClear(p.pos, next, pr)) {
+      p.vel = (next - p.pos) / config_.dt;
+      p.pos = next;
+    } else {
+      p.vel = Vec2(0, 0);
+      p.waypoint = p.pos;  // choose another direction next step
+    }
+  }
+}
+
+TrialResult Simulation::result() const {
+  TrialResult r;
+  r.scenario = scenario_.name;
+  r.seed = config_.seed;
+  r.strategy = planner::toString(config_.strategy);
+  r.mode = config_.shared ? "shared" : "independent";
+  r.steps = steps_;
+  r.wall_ms = wall_ms_;
+  r.success = !agents_.empty();
+  for (const auto& ap : agents_) {
+    AgentResult a = ap->res;
+    const planner::Counters& c = ap->planner->counters();
+    a.rebuilds = c.rebuilds;
+    a.replans = c.replans;
+    a.static_repairs = c.static_repairs;
+    a.static_skipped = c.static_skipped;
+    a.replan_ms = c.replan_micros / 1000.0;
+    if (!a.reached) a.time_s = time_;
+    r.success = r.success && a.reached;
+    r.team_time_s = std::max(r.team_time_s, a.time_s);
+    r.rebuilds += a.rebuilds;
+    r.replans += a.replans;
+    r.replan_ms_total += a.replan_ms;
+    r.collisions += a.wall_collisions;
+    r.ped_collisions += a.ped_collisions;
+    r.robot_collisions += a.robot_collisions;
+    r.agents.push_back(a);
+  }
+  return r;
+}
+
+}  // namespace pecman::sim

@@ -1,0 +1,42 @@
+// Internal: the simulator's per-agent state (shared by simulation*.cpp).
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "tools/sim/known_walls.hpp"
+#include "tools/sim/simulation.hpp"
+
+namespace pecman::sim {
+
+using core::Vec2;
+
+struct Simulation::Agent {
+  Agent(int i, Vec2 start, Vec2 g, std::size_t true_walls, std::uint64_t seed)
+      : id(i), pos(start), goal(g), rng(seed), known(true_walls) {}
+  int id;
+  Vec2 pos;
+  Vec2 vel{0.0, 0.0};
+  Vec2 goal;
+  core::Rng rng;                                 // planner sampling (outlives the planner)
+  std::unique_ptr<planner::Planner> planner;
+  KnownWalls known;                              // per true wall: known parameter intervals
+  std::vector<core::Segment> new_walls;          // this step's new portions (own + shared)
+  std::vector<std::pair<std::size_t, std::pair<double, double>>> found;  // own, to share
+  std::vector<Vec2> hits;                        // last scan's hit points
+  std::vector<planner::Obstacle> seen_peds;      // pedestrians hit by the last scan
+  std::vector<planner::Obstacle> seen_robots;    // other robots hit by the last scan
+  std::vector<Vec2> path;                        // current path points
+  core::CoordCommand cmd;
+  AgentResult res;
+  bool done = false;
+};
+
+/// Random-waypoint walking: the next leg heads in a random direction for
+/// 1..10 m through free space at a speed drawn from the config's range; if no
+/// free leg is found the pedestrian stands still this time.
+void nextPedestrianLeg(Pedestrian& p, const core::WallMap& walls, const SimConfig& cfg,
+                       core::Rng& rng);
+
+}  // namespace pecman::sim

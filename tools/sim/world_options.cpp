@@ -1,0 +1,104 @@
+#include "tools/sim/world_options.hpp"
+
+#include "central/mapping/grid_walls.hpp"
+#include "central/mapping/map_loader.hpp"
+#include "shared/core/walls_io.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace pecman::tools {
+namespace {
+
+std::vector<core::Vec2> pointList(CliArgs& a, const std::string& name) {
+  std::vector<core::Vec2> out;
+  // X,Y pairs separated by '/' (commas separate the coordinates).
+  if (const auto text = a.text(name)) {
+    const std::string& item = *text;
+    std::size_t start = 0;
+    while (start <= item.size()) {
+      const auto slash = item.find('/', start);
+      const std::string p = item.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+      char* end = nullptr;
+      const double x = std::strtod(p.c_str(), &end);
+      if (end == p.c_str() || *end != ',') throw CliError(name + " expects X,Y[/X,Y...], got '" + p + "'");
+      const char* ys = end + 1;
+      const double y = std::strtod(ys, &end);
+      if (end == ys || *end != '\0' || !std::isfinite(x) || !std::isfinite(y)) {
+        throw CliError(name + " expects X,Y[/X,Y...], got '" + p + "'");
+      }
+      out.emplace_back(x, y);
+      if (slash == std::string::npos) break;
+      start = slash + 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+WorldOptions parseWorldOptions(CliArgs& a, bool require_seed) {
+  WorldOptions w;
+  w.scenario = a.text("--scenario", "");
+  w.map_yaml = a.text("--map", "");
+  w.walls_file = a.text("--walls", "");
+  w.unknown_is_wall = a.flag("--unknown-is-wall");
+  const int sources = !w.scenario.empty() + !w.map_yaml.empty() + !w.walls_file.empty();
+  if (sources != 1) throw CliError("give exactly one of --scenario NAME, --map FILE.yaml, --walls FILE");
+  w.agents = static_cast<int>(a.integer("--agents", 4, 1, 16));
+  w.config.pedestrians = static_cast<int>(a.integer("--pedestrians", 30, 0, 10000));
+  const auto strategy = planner::parseStrategy(a.text("--strategy", "lazy-eager"));
+  if (!strategy) throw CliError("--strategy: " + strategy.error().message);
+  w.config.strategy = *strategy;
+  const std::string mode = a.text("--mode", "shared");
+  if (mode != "shared" && mode != "independent") {
+    throw CliError("--mode expects shared or independent, got '" + mode + "'");
+  }
+  w.config.shared = mode == "shared";
+  const auto seed = a.integer("--seed", 0, std::numeric_limits<long long>::max());
+  if (!seed && require_seed) throw CliError("missing required option --seed K");
+  w.seed = seed ? static_cast<std::uint64_t>(*seed) : 1;
+  w.config.seed = w.seed;
+  w.config.time_limit = a.number("--time-limit", w.config.time_limit);
+  if (!(w.config.time_limit > 0.0) || w.config.time_limit > 1e6) throw CliError("--time-limit must be in (0, 1e6] s");
+  w.starts = pointList(a, "--start");
+  w.goals = pointList(a, "--goal");
+  if (w.starts.size() != w.goals.size()) throw CliError("--start and --goal must list as many points");
+  if (auto it = a.integer("--iterations", 10, 10'000'000)) w.iterations = static_cast<int>(*it);
+  return w;
+}
+
+sim::Scenario buildScenario(const WorldOptions& w) {
+  const double r = w.config.robot_radius;
+  if (!w.scenario.empty()) {
+    if (!w.starts.empty()) throw CliError("--start/--goal apply to --map and --walls; scenarios use cross mode");
+    auto s = sim::generateScenario(w.scenario, w.seed, w.agents, r);
+    if (!s) throw CliError(s.error().message);
+    if (w.iterations) s->iterations = *w.iterations;
+    return std::move(s).value();
+  }
+  core::WallMap walls(core::Box{});
+  std::string name;
+  if (!w.walls_file.empty()) {
+    auto m = core::loadWallsFile(w.walls_file);
+    if (!m) throw CliError(m.error().message);
+    walls = std::move(m).value();
+    name = w.walls_file;
+  } else {
+    auto loaded = mapping::loadMap(w.map_yaml);
+    if (!loaded) throw CliError(loaded.error().message);
+    mapping::ExtractParams ep;
+    ep.unknown_is_wall = w.unknown_is_wall;
+    auto extracted = mapping::extractWalls(loaded->grid, ep);
+    if (!extracted) throw CliError(w.map_yaml + ": " + extracted.error().message);
+    auto m = mapping::toWallMap(*extracted);
+    if (!m) throw CliError(w.map_yaml + ": " + m.error().message);
+    walls = std::move(m).value();
+    name = w.map_yaml;
+  }
+  auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals, r, w.iterations);
+  if (!s) throw CliError(s.error().message);
+  return std::move(s).value();
+}
+
+}  // namespace pecman::tools
