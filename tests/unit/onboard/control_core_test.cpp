@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "tests/unit/perception/alloc_counter.hpp"
+
 namespace pecman::onboard {
 namespace {
 
@@ -115,6 +117,41 @@ TEST_F(ControlCoreTest, BusOffAndMotorFault) {
   core_.onPlan(t_ + 0.02, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
   EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonBusOff);
   EXPECT_NE(core_.requestReset(t_ + 0.03) & kReasonBusOff, 0u);  // still bus-off: refused
+}
+
+// The control loop must not allocate after start-up: every input and the
+// tick itself, over many ticks, with an e-stop and a reset in between.
+TEST_F(ControlCoreTest, ControlLoopDoesNotAllocate) {
+  startFollowing();
+  std::vector<core::Vec2> path;
+  for (int i = 0; i <= 100; ++i) path.emplace_back(0.05 * i, 0.0);
+  core::LaserScan scan;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = M_PI / 180;
+  scan.range_max = 10.0;
+  scan.ranges.assign(360, 3.0f);
+  std::vector<core::TrackedObstacle> obstacles(3);
+  for (auto& o : obstacles) o.pos = core::Vec2(10.0, 10.0);  // far away
+  const can::CanFrame hb = native::encode(
+      native::Heartbeat{1, native::NodeState::kRunning, native::FaultCode::kNone, 0, 0});
+  std::size_t frames = 0;
+  testing_alloc::reset();
+  testing_alloc::start();
+  for (int i = 1; i <= 200; ++i) {
+    const double t = t_ + 0.02 * i;
+    if (i % 25 == 0) (void)core_.onPlan(t, path);
+    core_.onPose(t, pose_);
+    if (i < 100 || i > 120) core_.onCentralHeartbeat(t);  // a gap: e-stop
+    core_.onCanFrame(t, hb);
+    if (i % 5 == 0) core_.onScan(t, scan);
+    core_.onObstacles(t, obstacles);
+    if (i == 150) (void)core_.requestReset(t);
+    frames += core_.step(t).frames.size();
+  }
+  testing_alloc::stop();
+  EXPECT_EQ(testing_alloc::count(), 0);
+  EXPECT_GT(frames, 200u);
+  EXPECT_FALSE(core_.last().estop.active);  // the reset worked
 }
 
 }  // namespace
