@@ -67,10 +67,12 @@ pecman_add_library(dds
   DEPS pecman::msg CycloneDDS::ddsc)
 
 # pecman::dds_testing: unique per-process test domain ids + the loopback config.
-pecman_add_library(dds_testing
-  SOURCES dds/testing/test_domain.cpp
-  DEPS pecman::dds)
-target_compile_definitions(pecman_dds_testing PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(PECMAN_BUILD_TESTS)
+  pecman_add_library(dds_testing
+    SOURCES dds/testing/test_domain.cpp
+    DEPS pecman::dds)
+  target_compile_definitions(pecman_dds_testing PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 set(PECMAN_DDS_LOOPBACK_CONFIG ${PROJECT_SOURCE_DIR}/config/dds/cyclonedds-loopback.xml
     CACHE INTERNAL "Cyclone config keeping all traffic on 127.0.0.1")

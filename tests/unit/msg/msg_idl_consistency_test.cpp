@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -40,24 +39,38 @@ std::string idlTypeOfMsg(const std::string& t) {
   return pkg + "::msg::dds_::" + name + "_";
 }
 
-/// Fields and constants ("NAME=value") of a .msg file.
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+/// Fields and constants ("NAME" -> "value") of a .msg file.
 void parseMsg(const std::string& text, std::vector<Field>& fields, std::map<std::string, std::string>& consts) {
   std::istringstream in(text);
-  std::string line;
-  const std::regex constant(R"(^\s*(\w+)\s+([A-Z][A-Z0-9_]*)\s*=\s*(\S+))");
-  const std::regex field(R"(^\s*([\w/\[\]]+)\s+([a-z]\w*)\s*$)");
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    std::smatch m;
-    if (std::regex_search(line, m, constant)) {
-      consts[m[2]] = m[3];
-    } else if (std::regex_match(line, m, field)) {
-      fields.push_back(Field{idlTypeOfMsg(m[1]), m[2]});
+  for (std::string line; std::getline(in, line);) {
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    if (const auto eq = line.find('='); eq != std::string::npos) {
+      const auto w = words(line.substr(0, eq));
+      ASSERT_EQ(w.size(), 2u) << line;
+      consts[w[1]] = trim(line.substr(eq + 1));
+      continue;
     }
+    const auto w = words(line);
+    ASSERT_EQ(w.size(), 2u) << line;
+    fields.push_back(Field{idlTypeOfMsg(w[0]), w[1]});
   }
 }
 
-/// Body of `struct <name>_ { ... };` and of `module <name>_Constants { ... };`.
+/// Body of `struct <name>_ { ... };` or `module <name>_Constants { ... };`.
 std::string block(const std::string& idl, const std::string& head) {
   const auto start = idl.find(head);
   if (start == std::string::npos) return "";
@@ -66,32 +79,36 @@ std::string block(const std::string& idl, const std::string& head) {
   return idl.substr(open + 1, close - open - 1);
 }
 
+/// Statements of an IDL block without comments and the trailing ';'.
+std::vector<std::string> statements(const std::string& body) {
+  std::vector<std::string> out;
+  std::istringstream in(body);
+  for (std::string line; std::getline(in, line);) {
+    line = trim(line.substr(0, line.find("//")));
+    if (line.empty() || line.back() != ';') continue;
+    out.push_back(trim(line.substr(0, line.size() - 1)));
+  }
+  return out;
+}
+
 std::vector<Field> idlFields(const std::string& body) {
   std::vector<Field> out;
-  std::istringstream in(body);
-  std::string line;
-  const std::regex member(R"(^\s*(.+?)\s+(\w+)\s*;)");
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.find("//"));
-    std::smatch m;
-    if (std::regex_search(line, m, member)) {
-      std::string type = m[1];
-      type = std::regex_replace(type, std::regex(R"(\s+)"), " ");
-      type = std::regex_replace(type, std::regex(R"(^(\w+)::msg::dds_::)"), "$1::msg::dds_::");
-      out.push_back(Field{type, m[2]});
-    }
+  for (const std::string& st : statements(body)) {
+    auto w = words(st);
+    if (w.size() < 2) continue;
+    std::string type = w[0];
+    for (std::size_t i = 1; i + 1 < w.size(); ++i) type += " " + w[i];
+    out.push_back(Field{type, w.back()});
   }
   return out;
 }
 
 std::map<std::string, std::string> idlConstants(const std::string& body) {
   std::map<std::string, std::string> out;
-  std::istringstream in(body);
-  std::string line;
-  const std::regex c(R"(const\s+.+\s+(\w+)\s*=\s*(\w+)\s*;)");
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, c)) out[m[1]] = m[2];
+  for (const std::string& st : statements(body)) {
+    const auto eq = st.find('=');
+    if (st.rfind("const ", 0) != 0 || eq == std::string::npos) continue;
+    out[words(st.substr(0, eq)).back()] = trim(st.substr(eq + 1));
   }
   return out;
 }
