@@ -65,13 +65,20 @@ core::Box gridBounds(const core::OccupancyGrid& g, const CellToFrame& f) {
   return b;
 }
 
-// Steps 2-3 on the region of interest; appends segments in the planning frame.
-void traceWalls(cv::Mat roi, cv::Point offset, const ExtractParams& p, double eps_cells,
-                double res, const CellToFrame& f, ExtractedWalls& out) {
+// Steps 2-3 on the region of interest; appends segments in CELL coordinates
+// (cell (x, y)'s centre is (x, y)). All geometry is done in cells and moved
+// into the planning frame at the end, so the result does not depend on the
+// origin or transform beyond that final rigid motion.
+void traceWalls(cv::Mat roi, cv::Point offset, cv::Size grid, const ExtractParams& p,
+                double eps_cells, double res, ExtractedWalls& out) {
+  const core::Vec2 lo(0.0, 0.0), hi(grid.width - 1, grid.height - 1);
   if (p.closing_cells > 0) {
+    // Closing the walls; with unknown_is_wall the mask is free space, so the
+    // same effect is an opening of it.
     const int k = 2 * p.closing_cells + 1;
-    cv::morphologyEx(roi, roi, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {k, k}),
-                     cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::morphologyEx(roi, roi, p.unknown_is_wall ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_RECT, {k, k}), cv::Point(-1, -1), 1,
+                     cv::BORDER_CONSTANT, cv::Scalar(0));
   }
   if (p.thin) cv::ximgproc::thinning(roi, roi, cv::ximgproc::THINNING_ZHANGSUEN);
   out.stats.wall_cells = static_cast<std::uint64_t>(cv::countNonZero(roi));
@@ -88,11 +95,11 @@ void traceWalls(cv::Mat roi, cv::Point offset, const ExtractParams& p, double ep
     ++out.stats.contours;
     pts.clear();
     for (const cv::Point& q : c) pts.emplace_back(q.x, q.y);
-    const std::vector<core::Vec2> poly = simplifyClosed(pts, eps_cells, p.refit);
+    std::vector<core::Vec2> poly = simplifyClosed(pts, eps_cells, p.refit);
+    for (core::Vec2& v : poly) v = v.cwiseMax(lo).cwiseMin(hi);  // refit may leave the grid
     const std::size_t n = poly.size();
     auto seg = [&](std::size_t i, std::size_t j) {
-      out.segments.push_back(
-          core::Segment{f(poly[i].x(), poly[i].y()), f(poly[j].x(), poly[j].y())});
+      out.segments.push_back(core::Segment{poly[i], poly[j]});
     };
     if (n == 1) seg(0, 0);
     if (n == 2) seg(0, 1);
@@ -119,6 +126,9 @@ core::Result<void> ExtractParams::validate() const {
     return fail("free_below: expected at most occupied_above + 1 (free cells cannot be occupied)");
   }
   if (closing_cells < 0 || closing_cells > 50) return fail("closing_cells: expected 0..50");
+  if (thin && unknown_is_wall) {
+    return fail("thin: not available with unknown_is_wall (walls are the free-space boundary)");
+  }
   if (!std::isfinite(max_angle) || max_angle < 0.0 || max_angle > M_PI / 2.0) {
     return fail("max_angle: expected a value in [0, pi/2] rad");
   }
@@ -143,22 +153,34 @@ core::Result<ExtractedWalls> extractWalls(const core::OccupancyGrid& grid,
   ExtractedWalls out;
   out.bounds = gridBounds(grid, frame);
 
+  // Default: trace the wall cells. unknown_is_wall: trace the boundary of
+  // free space instead (one closed outline per boundary, no duplicate faces
+  // to remove, so outlines stay closed).
   cv::Mat mask(static_cast<int>(grid.height), static_cast<int>(grid.width), CV_8UC1);
-  const CellBox box = fillWallMask(grid, params, mask.ptr<std::uint8_t>(0));
+  const CellBox box = params.unknown_is_wall ? fillFreeMask(grid, params, mask.ptr<std::uint8_t>(0))
+                                             : fillWallMask(grid, params, mask.ptr<std::uint8_t>(0));
   if (box.empty()) return out;
-  // Work on the wall cells' bounding box, padded for the closing.
+  // Work on the mask's bounding box, padded for the morphology.
   const int pad = params.closing_cells + 1;
   const cv::Rect rect(cv::Point(std::max(0, box.x0 - pad), std::max(0, box.y0 - pad)),
                       cv::Point(std::min(mask.cols, box.x1 + pad), std::min(mask.rows, box.y1 + pad)));
   try {
-    traceWalls(mask(rect), rect.tl(), params, tol / grid.resolution, grid.resolution, frame, out);
+    traceWalls(mask(rect), rect.tl(), mask.size(), params, tol / grid.resolution, grid.resolution,
+               out);
   } catch (const cv::Exception& e) {
     return core::makeError(std::string("wall extraction: OpenCV failed: ") + e.what());
   }
-  DiffParams dp = DiffParams::withTolerance(tol);
+  // Duplicates (in cells): faces of thin walls within the tolerance; for the
+  // free-space outline only the two sides of one-cell-wide free strips.
+  const double dedupe = params.unknown_is_wall ? std::min(0.75, tol / grid.resolution)
+                                               : tol / grid.resolution;
+  DiffParams dp = DiffParams::withTolerance(dedupe);
   dp.max_angle = params.max_angle;
-  dp.min_length = grid.resolution;
+  dp.min_length = 1.0;
   out.segments = dedupeWalls(out.segments, dp);
+  for (core::Segment& s : out.segments) {
+    s = core::Segment{frame(s.a.x(), s.a.y()), frame(s.b.x(), s.b.y())};
+  }
   return out;
 }
 

@@ -1,27 +1,37 @@
 // Occupancy grid -> wall segments (OpenCV).
 //
 // Pipeline (see docs/MAPPING.md for pictures and the reasons):
-//   1. wall cells: cells with value > occupied_above; with unknown_is_wall
-//      also unknown cells that have a free 4-neighbour, and free cells on the
-//      grid's edge (the outside of the grid counts as unknown, so an outline
-//      that reaches the edge is closed there);
-//   2. optional morphological closing (closing_cells) and thinning (thin);
+//   1. a mask: by default the wall cells (value > occupied_above). With
+//      unknown_is_wall the mask is FREE space (0 <= value < free_below)
+//      instead: every non-free cell is then a wall, and tracing the boundary
+//      of free space gives each free region one closed outline (tracing the
+//      band of wall cells would give two faces per boundary, and removing the
+//      duplicates can open gaps). The grid's outside counts as non-free, so an
+//      outline that reaches the grid edge is closed along it;
+//   2. optional morphological closing of the walls (closing_cells; an
+//      opening of the free mask with unknown_is_wall) and thinning (thin,
+//      default mode only);
 //   3. cv::findContours (all contours, 8-connected) -> Ramer-Douglas-Peucker
 //      with epsilon = tolerance (as cv::approxPolyDP) and a least-squares
 //      refit of each edge (polyline.hpp) -> polygon edges. A one-cell blob
 //      gives a zero-length segment (a point obstacle);
-//   4. contour vertices are cell CENTRES, mapped through the grid origin
-//      (with its yaw) and then `transform` into the planning frame;
-//   5. duplicates are removed with dedupeWalls (wall_diff.hpp) at the same
-//      tolerance: a wall one or two cells thick yields its two faces (or a
-//      one-cell line its contour there and back), which collapse to one.
-// Accuracy: every output point lies within `tolerance` of a wall cell's
-// centre. Walls thicker than about 2 tolerances keep both faces.
+//   4. duplicates are removed with dedupeWalls (wall_diff.hpp): a wall one or
+//      two cells thick yields its two faces (a one-cell line its contour there
+//      and back), which collapse to one at the tolerance; with unknown_is_wall
+//      only the two sides of one-cell-wide free strips (0.75 cells);
+//   5. contour vertices are cell CENTRES (all of the above is done in cell
+//      units), mapped through the grid origin (with its yaw) and then
+//      `transform` into the planning frame.
+// Accuracy: every output point lies within tolerance + 1 cell of a wall cell
+// centre (with unknown_is_wall: of a free cell next to a non-free one), and
+// every wall cell facing open space lies within 2 tolerances + 1 cell of an
+// output segment (tests/unit/mapping check both). Walls thicker than about
+// 2 tolerances keep both faces.
 //
 // Frames and units: metres and radians; the grid's own frame is the map
 // frame of OccupancyGrid::origin; outputs are in the planning frame
-// (transform ∘ origin). Deterministic; not thread-safe per call (pure
-// function: concurrent calls on different inputs are fine).
+// (transform ∘ origin). Deterministic; a pure function (concurrent calls on
+// different inputs are fine).
 #pragma once
 
 #include <cstdint>
@@ -46,13 +56,14 @@ struct ExtractParams {
   /// are dropped (speckle removal); 0 keeps everything. Segments of kept blobs
   /// are never dropped, so outlines stay closed.
   double min_segment_length = 0.0;
-  /// Unknown cells next to free space are walls (faint-wall maps such as
-  /// Willow, and SLAM maps where unexplored space must not be entered).
+  /// Everything that is not free is a wall: the outline of free space is
+  /// traced (faint-wall maps such as Willow, and SLAM maps where unexplored
+  /// space must not be entered).
   bool unknown_is_wall = false;
   double occupied_above = 65.0;  ///< cell value > this is occupied (0..100 scale)
   double free_below = 19.6;      ///< 0 <= cell value < this is free
   int closing_cells = 0;         ///< closing with a (2k+1)^2 square, k cells; 0 = off
-  bool thin = false;             ///< thin wall cells to 1-cell lines before tracing
+  bool thin = false;             ///< thin wall cells to 1-cell lines (not with unknown_is_wall)
   bool refit = true;             ///< least-squares refit of polygon edges (polyline.hpp)
   double max_angle = 0.35;       ///< [rad] duplicate faces must be this parallel
   /// Rigid transform from the grid's map frame into the shared planning frame
@@ -81,8 +92,10 @@ struct ExtractedWalls {
 core::Result<ExtractedWalls> extractWalls(const core::OccupancyGrid& grid,
                                           const ExtractParams& params);
 
-/// The wall-cell mask of step 1 (1 = wall), in grid order (row 0 = bottom).
-/// Empty if the grid is inconsistent.
+/// The wall cells (1 = wall), in grid order (row 0 = bottom): cells with
+/// value > occupied_above, and with unknown_is_wall also the non-free cells
+/// with a free 4-neighbour and the free cells on the grid edge (the cells
+/// the free-space outline runs next to). Empty if the grid is inconsistent.
 std::vector<std::uint8_t> wallCells(const core::OccupancyGrid& grid, const ExtractParams& params);
 
 /// Planning-frame position of cell (x, y)'s centre.

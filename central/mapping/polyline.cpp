@@ -1,5 +1,6 @@
 #include "central/mapping/polyline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -21,26 +22,38 @@ struct Line {
 };
 
 // Least-squares line through the polyline pts[i] -> pts[i+1] -> ... -> pts[j]
-// (indices mod n), weighting the chain uniformly by length.
-Line fitChain(std::span<const Vec2> pts, std::size_t i, std::size_t j) {
+// (indices mod n), weighting the chain uniformly by length and leaving out
+// `trim` of its length at both ends (where it turns into the next edge).
+Line fitChain(std::span<const Vec2> pts, std::size_t i, std::size_t j, double trim) {
   const std::size_t n = pts.size();
-  double len = 0.0;
+  double total = 0.0;
+  for (std::size_t k = i; k != j; k = (k + 1) % n) total += core::dist(pts[k], pts[(k + 1) % n]);
+  const Vec2 chord = pts[j] - pts[i];
+  const Vec2 dir = chord.norm() > 0 ? Vec2(chord.normalized()) : Vec2(1, 0);
+  if (total == 0.0) return Line{pts[i], dir};
+  trim = std::min(trim, 0.25 * total);
+  const double lo = trim, hi = total - trim;
+  double len = 0.0, at = 0.0;
   Vec2 m1 = Vec2::Zero();
   double sxx = 0.0, sxy = 0.0, syy = 0.0;
   for (std::size_t k = i; k != j; k = (k + 1) % n) {
-    const Vec2& p = pts[k];
-    const Vec2 d = pts[(k + 1) % n] - p;
-    const double l = d.norm();
-    if (l == 0.0) continue;
-    // Integrals of x, y, x^2, xy, y^2 along p + t d, t in [0, 1], times l.
+    const Vec2& p0 = pts[k];
+    const Vec2 d0 = pts[(k + 1) % n] - p0;
+    const double l0 = d0.norm();
+    const double a = std::max(lo, at), b = std::min(hi, at + l0);
+    at += l0;
+    if (l0 == 0.0 || b <= a) continue;
+    // The part of this piece inside [lo, hi]: p + t d, t in [0, 1], length l.
+    const Vec2 p = p0 + d0 * ((a - (at - l0)) / l0);
+    const Vec2 d = d0 * ((b - a) / l0);
+    const double l = b - a;
     m1 += l * (p + 0.5 * d);
     sxx += l * (p.x() * p.x() + p.x() * d.x() + d.x() * d.x() / 3.0);
     syy += l * (p.y() * p.y() + p.y() * d.y() + d.y() * d.y() / 3.0);
     sxy += l * (p.x() * p.y() + 0.5 * (p.x() * d.y() + d.x() * p.y()) + d.x() * d.y() / 3.0);
     len += l;
   }
-  const Vec2 chord = pts[j] - pts[i];
-  if (len == 0.0) return Line{pts[i], chord.norm() > 0 ? Vec2(chord.normalized()) : Vec2(1, 0)};
+  if (len == 0.0) return Line{pts[i], dir};
   const Vec2 c = m1 / len;
   const double cxx = sxx / len - c.x() * c.x();
   const double cyy = syy / len - c.y() * c.y();
@@ -121,7 +134,7 @@ std::vector<Vec2> simplifyClosed(std::span<const Vec2> pts, double eps, bool ref
   }
   const std::size_t v = idx.size();
   if (v == 2) {  // there and back: one line through the whole contour
-    const Line l = fitChain(pts, idx[0], idx[1]);
+    const Line l = fitChain(pts, idx[0], idx[1], eps);
     for (const std::size_t k : idx) {
       const Vec2 q = project(l, pts[k]);
       out.push_back(core::dist(q, pts[k]) <= eps ? q : pts[k]);
@@ -129,7 +142,7 @@ std::vector<Vec2> simplifyClosed(std::span<const Vec2> pts, double eps, bool ref
     return out;
   }
   std::vector<Line> edges(v);
-  for (std::size_t e = 0; e < v; ++e) edges[e] = fitChain(pts, idx[e], idx[(e + 1) % v]);
+  for (std::size_t e = 0; e < v; ++e) edges[e] = fitChain(pts, idx[e], idx[(e + 1) % v], eps);
   for (std::size_t k = 0; k < v; ++k) {
     out.push_back(refinedVertex(edges[(k + v - 1) % v], edges[k], pts[idx[k]], eps));
   }

@@ -116,6 +116,16 @@ CellBox boundingBox(const std::uint8_t* mask, std::size_t w, std::size_t h) {
   return b;
 }
 
+CellBox fillFreeMask(const core::OccupancyGrid& g, const ExtractParams& p, std::uint8_t* mask) {
+  const Thresholds t = thresholdsOf(p);
+  const std::size_t w = g.width;
+  for (std::size_t y = 0; y < g.height; ++y) {
+    freeRow(g.data.data() + y * w, mask + y * w, w, t);
+    for (std::size_t i = 0; i < w; ++i) mask[y * w + i] = static_cast<std::uint8_t>(-mask[y * w + i]);
+  }
+  return boundingBox(mask, w, g.height);
+}
+
 std::vector<std::uint8_t> wallCells(const core::OccupancyGrid& grid, const ExtractParams& params) {
   if (!gridConsistent(grid)) return {};
   std::vector<std::uint8_t> mask(grid.data.size());

@@ -20,6 +20,10 @@ bool gridConsistent(const core::OccupancyGrid& g);
 /// returns the bounding box of the wall cells. The grid must be consistent.
 CellBox fillWallMask(const core::OccupancyGrid& g, const ExtractParams& p, std::uint8_t* mask);
 
+/// Writes 255 (free) / 0 into mask and returns the bounding box of the free
+/// cells (what unknown_is_wall traces).
+CellBox fillFreeMask(const core::OccupancyGrid& g, const ExtractParams& p, std::uint8_t* mask);
+
 /// Bounding box of the non-zero bytes of a w x h mask.
 CellBox boundingBox(const std::uint8_t* mask, std::size_t w, std::size_t h);
 

@@ -1,7 +1,10 @@
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 set(_mapping_test_sources
-  map_yaml_test.cpp map_image_test.cpp map_loader_test.cpp grid_walls_test.cpp)
-set(_mapping_test_deps pecman::mapping pecman::mapping_testing opencv_core opencv_imgcodecs)
+  map_yaml_test.cpp map_image_test.cpp map_loader_test.cpp grid_walls_test.cpp
+  wall_diff_test.cpp polyline_test.cpp wall_ingest_test.cpp
+  grid_walls_property_test.cpp real_maps_test.cpp)
+set(_mapping_test_deps pecman::mapping pecman::mapping_testing opencv_core opencv_imgproc
+  opencv_imgcodecs)
 pecman_add_test(mapping_test
   SOURCES ${_mapping_test_sources}
   DEPS ${_mapping_test_deps})
