@@ -21,6 +21,7 @@
 #   # hil-binaries: prog1 prog2 opt?    programs to put on the guest's PATH
 #                                       (a trailing ? = only if built)
 #   # hil-artifacts: PATTERN...         files it must leave in $HIL_OUT
+#   # hil-files: PATH...                repository files to copy to $HIL_ROOT/files/
 # See docs/HIL.md. Binaries are looked up in the --bin-dir directories, then
 # (vm) build/aarch64/bin, build/hil-guest-aarch64/bin and the image's
 # can-utils, or (native) build/hil-guest-host/bin and PATH.
@@ -116,6 +117,11 @@ hil_stage() {
     else
       die "binary '$b' (from $(basename "$scen")) not found in: $*"
     fi
+  done
+  for b in $(hil_header "$scen" files); do
+    [ -f "$ROOT/$b" ] || die "file '$b' (from $(basename "$scen")) not found in the repository"
+    mkdir -p "$run/files"
+    cp "$ROOT/$b" "$run/files/"
   done
   [ "$mode" = vm ] || return 0
   # Shared libraries of the staged programs beyond the initramfs' base set.

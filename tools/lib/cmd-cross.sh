@@ -64,6 +64,11 @@ pecman_cmd() {
       *) die "cross: unknown argument '$1' (see ./tools/pecman cross --help)" ;;
     esac
   done
+  # One apt user at a time: the HIL harness (tests/hil/lib/image.sh) may run
+  # beside us under ctest and takes the same lock.
+  mkdir -p "$ROOT/build"
+  exec 6>"$ROOT/build/.apt.lock"
+  flock 6
   pecman_install "${PECMAN_CROSS_HOST_PACKAGES[@]}"
   local cfg=()
   if [ -n "$sysroot" ]; then
@@ -74,6 +79,8 @@ pecman_cmd() {
     pecman_install "${PECMAN_CROSS_PACKAGES[@]}"
     cross_extract
   fi
+  flock -u 6
+  exec 6>&-
   if [ ! -f "$ROOT/build/aarch64/build.ninja" ] || [ ${#cfg[@]} -gt 0 ]; then
     cmake --preset aarch64 "${cfg[@]}" >/dev/null || die "cmake configure (aarch64) failed"
   fi

@@ -1,3 +1,4 @@
+# shellcheck shell=sh
 # Helpers for HIL scenarios (POSIX sh, busybox compatible). A scenario uses
 # them with:  . "$HIL_ROOT/hil-lib.sh"
 

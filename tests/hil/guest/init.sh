@@ -1,4 +1,5 @@
 #!/bin/busybox sh
+# shellcheck shell=dash
 # /init of the HIL initramfs (busybox, PID 1 of the QEMU guest).
 #
 # Contract with tests/hil/hil.sh (the host side):

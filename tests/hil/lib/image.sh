@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # HIL guest image: kernel + initramfs for qemu-system-aarch64 (sourced by
 # tests/hil/hil.sh; needs ROOT, HIL_DIR, CACHE and tools/lib/common.sh).
 #
@@ -21,24 +22,38 @@ HIL_CANUTILS=(candump cangen canplayer cansend canbusload canfdtest)
 HIL_BASE_LIBS=(ld-linux-aarch64.so.1 libc.so.6 libm.so.6 libstdc++.so.6 libgcc_s.so.1)
 HIL_TRIPLE=aarch64-linux-gnu
 
+# The apt lock: `pecman cross` (the cross.build fixture) may install packages
+# at the same moment; dpkg --add-architecture / apt-get update / install run
+# one at a time under this lock (cmd-cross.sh takes the same one).
+hil_apt_lock() { mkdir -p "$ROOT/build"; exec 6>"$ROOT/build/.apt.lock"; flock 6; }
+hil_apt_unlock() { flock -u 6; exec 6>&-; }
+
 hil_need_host_tools() {
   local missing=0 t
   for t in qemu-system-aarch64 cpio depmod modprobe "$HIL_TRIPLE-g++" "$HIL_TRIPLE-readelf" \
            dpkg-deb gzip flock; do
     command -v "$t" >/dev/null || missing=1
   done
-  [ $missing -eq 0 ] || pecman_install qemu-system-arm cpio kmod crossbuild-essential-arm64
+  [ $missing -eq 0 ] && return 0
+  hil_apt_lock
+  pecman_install qemu-system-arm cpio kmod crossbuild-essential-arm64
+  hil_apt_unlock
 }
 
 # Multiarch arm64 in apt, so `apt-get download foo:arm64` and `apt-cache`
 # know the arm64 packages.
 hil_ensure_arm64_arch() {
+  dpkg --print-foreign-architectures | grep -qx arm64 && return 0
+  hil_apt_lock
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then
     log "adding the arm64 architecture to dpkg/apt (multiarch)"
     as_root dpkg --add-architecture arm64 || die "dpkg --add-architecture arm64 failed"
     as_root apt-get update -qq || die "apt-get update failed"
   fi  # lists without arm64 packages: hil_image's failed hil_resolve updates them
+  hil_apt_unlock
 }
+
+hil_apt_update() { hil_apt_lock; as_root apt-get update -qq || die "apt-get update failed"; hil_apt_unlock; }
 
 # Sets HIL_KPKG (the kernel package linux-image-arm64:arm64 depends on),
 # HIL_KVER, HIL_BBVER, HIL_CUVER from the apt lists, with one apt-cache call
@@ -73,7 +88,7 @@ hil_download() {  # into $CACHE/debs; a failure refreshes the apt lists once
   log "downloading ${pkgs[*]}"
   if ! (cd "$d" && apt-get download -q -o APT::Sandbox::User="$(id -un)" "${pkgs[@]}" >/dev/null); then
     log "download failed; refreshing the apt lists and resolving again"
-    as_root apt-get update -qq || die "apt-get update failed"
+    hil_apt_update
     hil_resolve || die "cannot resolve the arm64 kernel/busybox/can-utils packages"
     pkgs=("$HIL_KPKG=$HIL_KVER" "busybox-static:arm64=$HIL_BBVER" "can-utils:arm64=$HIL_CUVER")
     (cd "$d" && apt-get download -q -o APT::Sandbox::User="$(id -un)" "${pkgs[@]}" >/dev/null) ||
@@ -182,7 +197,7 @@ hil_image() {
   hil_need_host_tools
   hil_ensure_arm64_arch
   hil_lock
-  hil_resolve || { as_root apt-get update -qq; hil_resolve; } ||
+  hil_resolve || { hil_apt_update; hil_resolve; } ||
     die "cannot resolve linux-image-arm64:arm64, busybox-static:arm64, can-utils:arm64 with apt-cache"
   HIL_IMG="$CACHE/img-${HIL_KPKG%:arm64}_${HIL_KVER//:/_}"
   local root_key

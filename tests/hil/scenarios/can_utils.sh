@@ -1,3 +1,4 @@
+#!/bin/sh
 # can-utils round trip: cangen sends 20 frames with incrementing payloads on
 # the vcan interface, candump (started first) must receive exactly those.
 # hil-binaries:

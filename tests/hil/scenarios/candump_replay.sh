@@ -1,3 +1,4 @@
+#!/bin/sh
 # Record mixed traffic with `candump -l` (standard and extended ids, random
 # lengths), keep the log as an artifact, replay it with canplayer and check
 # that the replayed frames equal the recorded ones, in order.

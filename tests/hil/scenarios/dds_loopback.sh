@@ -1,3 +1,4 @@
+#!/bin/sh
 # Cyclone DDS on the guest's loopback: three processes, each must discover
 # the other two through the loopback-only config (CYCLONEDDS_URI, multicast
 # off). Discovery times are printed as HIL-METRIC lines.

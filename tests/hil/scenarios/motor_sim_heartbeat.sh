@@ -1,3 +1,4 @@
+#!/bin/sh
 # pecman-motor-sim (cross-compiled) on the vcan bus, no commands sent: it must
 # keep publishing heartbeats (default every 0.1 s) and encoder feedback
 # (every 0.01 s); pecman-canutil decodes 200 frames (about 1 s of traffic).

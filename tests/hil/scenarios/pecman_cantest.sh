@@ -1,3 +1,4 @@
+#!/bin/sh
 # The onboard SocketCAN driver's own check (onboard/drivers/can/cantest.cpp),
 # cross-compiled: frames of both CAN profiles through openCanBus between two
 # endpoints, no echo to the sender, and (root, which the guest is) the

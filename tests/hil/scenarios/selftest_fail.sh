@@ -1,3 +1,4 @@
+#!/bin/sh
 # Harness self-test (ctest expects exit code 7): a frame is sent and
 # received, then the scenario reports a failure; hil.sh must pass the exact
 # exit code through the guest's RESULT line.
