@@ -112,6 +112,38 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+// epoll over the bus, a timerfd at `rate` and a signalfd (SIGINT/SIGTERM).
+struct LoopFds {
+  int ep = -1, tfd = -1, sfd = -1;
+};
+
+bool setupLoop(int bus_fd, double rate, LoopFds& fds) {
+  sigset_t mask;
+  sigemptyset(&mask);
+  sigaddset(&mask, SIGINT);
+  sigaddset(&mask, SIGTERM);
+  sigprocmask(SIG_BLOCK, &mask, nullptr);
+  fds.sfd = ::signalfd(-1, &mask, SFD_CLOEXEC);
+  fds.tfd = ::timerfd_create(CLOCK_MONOTONIC, TFD_CLOEXEC);
+  fds.ep = ::epoll_create1(EPOLL_CLOEXEC);
+  const long period_ns = static_cast<long>(1e9 / rate);
+  itimerspec its{{0, period_ns}, {0, period_ns}};
+  if (fds.sfd < 0 || fds.tfd < 0 || fds.ep < 0 || ::timerfd_settime(fds.tfd, 0, &its, nullptr) < 0) {
+    std::perror("pecman-motor-sim: setup");
+    return false;
+  }
+  for (int fd : {bus_fd, fds.tfd, fds.sfd}) {
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ev.data.fd = fd;
+    if (::epoll_ctl(fds.ep, EPOLL_CTL_ADD, fd, &ev) < 0) {
+      std::perror("pecman-motor-sim: epoll_ctl");
+      return false;
+    }
+  }
+  return true;
+}
+
 int run(const Options& o) {
   auto bus = can_driver::openCanBus(o.bus);
   if (!bus) {
@@ -119,29 +151,9 @@ int run(const Options& o) {
     return 1;
   }
   motorsim::MotorSim sim(o.sim);
-  sigset_t mask;
-  sigemptyset(&mask);
-  sigaddset(&mask, SIGINT);
-  sigaddset(&mask, SIGTERM);
-  sigprocmask(SIG_BLOCK, &mask, nullptr);
-  const int sfd = ::signalfd(-1, &mask, SFD_CLOEXEC);
-  const int tfd = ::timerfd_create(CLOCK_MONOTONIC, TFD_CLOEXEC);
-  const int ep = ::epoll_create1(EPOLL_CLOEXEC);
-  const long period_ns = static_cast<long>(1e9 / o.rate);
-  itimerspec its{{0, period_ns}, {0, period_ns}};
-  if (sfd < 0 || tfd < 0 || ep < 0 || ::timerfd_settime(tfd, 0, &its, nullptr) < 0) {
-    std::perror("pecman-motor-sim: setup");
-    return 1;
-  }
-  for (int fd : {(*bus)->fd(), tfd, sfd}) {
-    epoll_event ev{};
-    ev.events = EPOLLIN;
-    ev.data.fd = fd;
-    if (::epoll_ctl(ep, EPOLL_CTL_ADD, fd, &ev) < 0) {
-      std::perror("pecman-motor-sim: epoll_ctl");
-      return 1;
-    }
-  }
+  LoopFds fds;
+  if (!setupLoop((*bus)->fd(), o.rate, fds)) return 1;
+  const int ep = fds.ep, tfd = fds.tfd, sfd = fds.sfd;
   std::printf("[%8.3f] motor-sim: profile %s on %s, command timeout %.3f s, heartbeat %.3f s\n", 0.0,
               can::toString(o.sim.profile), (*bus)->spec().c_str(), o.sim.command_timeout,
               o.sim.heartbeat_period);
