@@ -12,6 +12,10 @@ namespace {
 TEST(CanRxLoop, ReceiveThreadFeedsTheRingUntilStopped) {
   char tmpl[] = "/tmp/pecman-rx-XXXXXX";
   ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  struct Cleanup {
+    std::string root;
+    ~Cleanup() { (void)std::system(("rm -rf '" + root + "'").c_str()); }
+  } cleanup{tmpl};
   const std::string dir = std::string(tmpl) + "/bus";
   auto rx_bus = openCanBus("unix:" + dir);
   auto tx_bus = openCanBus("unix:" + dir);
@@ -60,8 +64,6 @@ TEST(CanRxLoop, ReceiveThreadFeedsTheRingUntilStopped) {
   EXPECT_EQ((*loop)->received(), static_cast<std::uint64_t>(kN));
   EXPECT_EQ((*loop)->dropped(), 0u);
   EXPECT_LE(last_t, monotonicSeconds());
-  const std::string cmd = std::string("rm -rf '") + tmpl + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
 }  // namespace
