@@ -5,7 +5,7 @@
 # The "robot" is this machine seen through a private mount namespace
 # (`unshare -m`, so root is needed; otherwise the test is skipped, exit 77):
 # /etc is a copy (the config lands there, and it holds the sshd privilege
-# separation user), /run and /tmp are private, and /usr/local/sbin (first on
+# separation user), /run is private, and /usr/local/sbin (first on
 # root's PATH) holds fake dpkg/systemctl/sudo that log their arguments, so
 # the real system is never touched. sshd is the system's if installed, else
 # Debian's openssh-server unpacked (apt-get download + dpkg-deb -x) into
@@ -25,9 +25,9 @@ unshare -m true 2>/dev/null || skip "unshare -m does not work here"
 debs=("$build"/pecman-onboard_*_arm64.deb)
 [ -f "${debs[0]}" ] && [ ${#debs[@]} -eq 1 ] || { echo "FAIL: want one .deb in $build"; exit 1; }
 deb=${debs[0]}
-case "$work" in /tmp/*|/run/*|/etc/*) echo "FAIL: WORK_DIR must not be under /tmp, /run or /etc"; exit 1 ;; esac
+case "$work" in /run/*|/etc/*|/usr/local/sbin/*) echo "FAIL: WORK_DIR must not be under /run, /etc or /usr/local/sbin"; exit 1 ;; esac
 rm -rf "$work"
-mkdir -p "$work"/{fake,tmp,keys}
+mkdir -p "$work"/{fake,keys}
 
 # --- sshd: the system's, or Debian's unpacked into the cache ---------------
 sshd_dir=$ROOT/build/hil-cache/sshd
@@ -99,7 +99,7 @@ KbdInteractiveAuthentication no
 LogLevel VERBOSE
 EOF
 unshare -m sh -c "mount --bind '$work/etc' /etc && mount -t tmpfs tmpfs /run && mkdir -m 755 /run/sshd &&
-  mount --bind '$work/fake' /usr/local/sbin && mount --bind '$work/tmp' /tmp &&
+  mount --bind '$work/fake' /usr/local/sbin &&
   exec env ${sshd_env[*]} '$SSHD' -D -e -f '$work/sshd_config'" 2> "$work/sshd.log" &
 sshd_pid=$!
 cleanup() {
@@ -134,7 +134,9 @@ grep -q "^  + dpkg -i /tmp/pecman-flash.XXXXXX/$(basename "$deb")$" <<< "$out" |
 grep -q "^  + systemctl enable $UNIT$" <<< "$out" || fail "dry run lacks systemctl enable"
 [ ! -e "$log" ] || fail "dry run ran commands on the robot: $(cat "$log")"
 
-# 2. The real thing.
+# 2. The real thing. (The robot's /tmp is this machine's: remember what
+# pecman-flash.* directories exist to spot a left-over one.)
+tmp_before=$(ls -d /tmp/pecman-flash.* 2>/dev/null | sort)
 flash --config "$cfg" || fail "flash --host failed"
 echo "--- robot log"; cat "$log"
 got=$(grep -v '^sha256 ' "$log" | sed 's|/tmp/pecman-flash\.[A-Za-z0-9]*/|/TMP/|')
@@ -146,7 +148,8 @@ systemctl restart $UNIT"
 grep -q "^sha256 $(sha256sum "$deb" | cut -d' ' -f1) package pecman-onboard$" "$log" ||
   fail "the .deb the robot got differs from $deb"
 cmp -s "$cfg" "$work/etc/pecman/onboard.yaml" || fail "robot /etc/pecman/onboard.yaml is not the --config file"
-[ -z "$(ls -A "$work/tmp")" ] || fail "remote temp files left: $(ls -A "$work/tmp")"
+tmp_after=$(ls -d /tmp/pecman-flash.* 2>/dev/null | sort)
+[ "$tmp_after" = "$tmp_before" ] || fail "remote temp directory left: $(comm -13 <(echo "$tmp_before") <(echo "$tmp_after"))"
 
 # 3. --host with --root: the SD card is mounted on the remote machine.
 rm -f "$log"

@@ -16,7 +16,7 @@
 # --config: checked with pecman-can-setup --check before anything is copied.
 # --dry-run: print every step (local and remote) and change nothing.
 
-flash_usage() { sed -n '3,7p' "$ROOT/tools/lib/cmd-flash.sh" | sed 's/^# \{0,1\}//'; }
+flash_usage() { sed -n '3,/^$/p' "$ROOT/tools/lib/cmd-flash.sh" | sed '$d; s/^# \{0,1\}//'; }
 
 flash_find_deb() {
   local d
@@ -66,7 +66,8 @@ pecman_cmd() {
   log "package $(basename "$deb")${config:+, config $config}"
 
   if [ -z "$host" ]; then
-    local args=(--root "$root" ${config:+--config "$config"} "${inst_opts[@]}")
+    local args=(--root "$root" "${inst_opts[@]}")
+    [ -n "$config" ] && args+=(--config "$config")
     [ $dry -eq 1 ] && args+=(--dry-run)
     if [ "$(id -u)" -ne 0 ] && [ $dry -eq 0 ] && [ ! -w "$root" ]; then
       as_root sh "$ROOT/cross/deploy/pecman-install.sh" "${args[@]}" "$deb"
@@ -98,8 +99,10 @@ flash_ssh() {
   if [ "$dry" -eq 1 ]; then
     echo "+ tar -c {$(basename "$deb")${config:+, onboard.yaml}, pecman-install.sh} | ${ssh[*]} $host '$remote'"
     echo "  remote steps (pecman-install.sh --dry-run):"
-    sh "$ROOT/cross/deploy/pecman-install.sh" "$@" ${root:+--root "$root"} \
-      ${config:+--config /tmp/pecman-flash.XXXXXX/onboard.yaml} --dry-run \
+    local dargs=("$@")
+    [ -n "$root" ] && dargs+=(--root "$root")
+    [ -n "$config" ] && dargs+=(--config /tmp/pecman-flash.XXXXXX/onboard.yaml)
+    sh "$ROOT/cross/deploy/pecman-install.sh" "${dargs[@]}" --dry-run \
       "/tmp/pecman-flash.XXXXXX/$(basename "$deb")" | sed 's/^/  /'
     return 0
   fi
