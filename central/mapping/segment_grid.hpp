@@ -18,11 +18,13 @@ class SegmentGrid {
  public:
   static constexpr std::size_t kMaxCells = std::size_t{1} << 20;
 
-  /// Cell size for a region and a query tolerance [m]: at least 0.5 m and
-  /// 4 tolerances, and coarse enough to keep <= kMaxCells cells.
-  static double suggestCell(const core::Box& region, double tol) {
+  /// Cell size for `n` segments in a region, queried with boxes grown by
+  /// `tol`: about one segment per cell, at least 4 tolerances, and coarse
+  /// enough to keep <= kMaxCells cells. Units are the caller's.
+  static double suggestCell(const core::Box& region, double tol, std::size_t n) {
     const double area = std::max(region.width(), 1e-3) * std::max(region.height(), 1e-3);
-    return std::max({0.5, 4.0 * tol, std::sqrt(area / static_cast<double>(kMaxCells))});
+    return std::max({4.0 * tol, std::sqrt(area / static_cast<double>(std::max<std::size_t>(n, 1))),
+                     std::sqrt(area / static_cast<double>(kMaxCells))});
   }
 
   SegmentGrid(const core::Box& bounds, double cell) : bounds_(bounds) {

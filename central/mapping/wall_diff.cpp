@@ -93,8 +93,7 @@ void diffOne(const Segment& s, const Known& known, const std::vector<std::uint32
              std::vector<Segment>& out) {
   if (s.length() < kDegenerate) {
     for (const std::uint32_t k : cand) {
-      const Segment& w = known[k];
-      if (w.length() >= kDegenerate && core::pointSegmentDistance(s.a, w) <= p.tolerance) return;
+      if (core::pointSegmentDistance(s.a, known[k]) <= p.tolerance) return;
     }
     out.push_back(s);
     return;
@@ -157,14 +156,12 @@ std::vector<Segment> diffWalls(std::span<const Segment> known, std::span<const S
   const auto region = boundsOf(fresh, p.tolerance + 1e-6);
   if (!region) return out;
   // Index only the known walls that can matter.
-  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance));
   std::vector<Segment> near;
   for (const Segment& k : known) {
-    if (finite(k) && overlaps(boxOf(k, 0.0), *region)) {
-      grid.add(static_cast<std::uint32_t>(near.size()), k);
-      near.push_back(k);
-    }
+    if (finite(k) && overlaps(boxOf(k, 0.0), *region)) near.push_back(k);
   }
+  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance, near.size()));
+  for (std::size_t i = 0; i < near.size(); ++i) grid.add(static_cast<std::uint32_t>(i), near[i]);
   const double sin_max = sinOf(p);
   std::vector<std::uint32_t> cand;
   std::vector<Interval> scratch;
@@ -198,7 +195,7 @@ std::vector<Segment> dedupeWalls(std::span<const Segment> walls, const DiffParam
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return walls[a].length() > walls[b].length();
   });
-  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance));
+  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance, walls.size()));
   std::vector<Segment> accepted;
   std::vector<std::uint32_t> owner;
   const double sin_max = sinOf(p);

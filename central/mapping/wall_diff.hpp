@@ -7,8 +7,9 @@
 //     and its distance to that line is <= tolerance.
 // Oblique known walls (crossings, corners) never cover, so a new wall that
 // crosses or meets an old one is not cut there (no gaps appear at corners).
-// Zero-length known segments cover nothing; a zero-length new segment (a
-// point obstacle) is covered if it lies within `tolerance` of a known wall.
+// Zero-length known segments (points) cover no wall; a zero-length new
+// segment (a point obstacle) is covered if it lies within `tolerance` of any
+// known segment or point.
 //
 // Output. For each new segment, in input order:
 //   - not covered anywhere: the segment itself, unchanged (whatever its length);

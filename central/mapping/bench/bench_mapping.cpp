@@ -14,6 +14,7 @@
 #include "central/mapping/map_loader.hpp"
 #include "central/mapping/testing/synthetic_grid.hpp"
 #include "central/mapping/wall_diff.hpp"
+#include "central/mapping/wall_ingest.hpp"
 
 namespace pecman::mapping {
 namespace {
@@ -83,6 +84,55 @@ BENCHMARK_CAPTURE(BM_ExtractRealMap, willow_unknown_is_wall, "willow-2010-02-18-
 BENCHMARK_CAPTURE(BM_ExtractRealMap, intel, "intel", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMap, building_31, "building_31", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMap, warehouse, "warehouse", false)->Unit(benchmark::kMillisecond);
+
+// The ingest of a repeated 4000 x 4000 SLAM grid: extraction plus a diff in
+// which every wall is already known (the steady state of the central server).
+void BM_IngestRepeat(benchmark::State& state) {
+  const auto& g = building(4000);
+  WallIngest ingest(IngestParams{});
+  if (!ingest.ingest(g).ok()) {
+    state.SkipWithError("first ingest failed");
+    return;
+  }
+  std::size_t delta = 0;
+  for (auto _ : state) {
+    auto r = ingest.ingest(g);
+    delta = r.ok() ? r->size() : 0;
+  }
+  state.counters["delta"] = static_cast<double>(delta);
+  state.counters["known"] = static_cast<double>(ingest.known().size());
+}
+BENCHMARK(BM_IngestRepeat)->Unit(benchmark::kMillisecond);
+
+// diffWalls alone: the building's walls against themselves.
+void BM_DiffKnown(benchmark::State& state) {
+  auto walls = extractWalls(building(4000), ExtractParams{});
+  if (!walls) {
+    state.SkipWithError(walls.error().message.c_str());
+    return;
+  }
+  const DiffParams dp = DiffParams::withTolerance(0.15);
+  for (auto _ : state) {
+    auto d = diffWalls(walls->segments, walls->segments, dp);
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["walls"] = static_cast<double>(walls->segments.size());
+}
+BENCHMARK(BM_DiffKnown)->Unit(benchmark::kMillisecond);
+
+// Loading the largest real map (YAML + 1.7 MB PGM -> grid).
+void BM_LoadWarehouse(benchmark::State& state) {
+  const std::string path = std::string(PECMAN_SOURCE_DIR) + "/tests/data/maps/warehouse.yaml";
+  for (auto _ : state) {
+    auto m = loadMap(path);
+    if (!m) {
+      state.SkipWithError(m.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(m->grid.data.data());
+  }
+}
+BENCHMARK(BM_LoadWarehouse)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pecman::mapping

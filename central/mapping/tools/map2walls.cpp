@@ -136,7 +136,14 @@ int map2wallsMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return 1;
   }
   if (o.png) {
-    auto png = renderPreview(map->grid, walls->segments, PreviewParams{o.png_size, o.extract.transform});
+    // The map image as background (it shows faint walls); the grid if it
+    // cannot be read again.
+    std::optional<MapImage> image;
+    if (auto bytes = readFileBytes(map->image_path, kMaxImageFileBytes)) {
+      if (auto img = decodeMapImage(*bytes, map->image_path)) image = std::move(*img);
+    }
+    auto png = renderPreview(map->grid, walls->segments,
+                             PreviewParams{o.png_size, o.extract.transform, image ? &*image : nullptr});
     if (!png || !writeBytes(*o.png, std::string(png->begin(), png->end()))) {
       err << "pecman-map2walls: " << *o.png << ": cannot write the preview"
           << (png ? "" : ": " + png.error().message) << "\n";

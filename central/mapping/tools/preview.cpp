@@ -14,6 +14,16 @@ std::uint8_t shade(std::int8_t v) {
   return static_cast<std::uint8_t>(std::lround(255.0 - 2.55 * v));
 }
 
+// Mean of the colour channels of an image pixel, scaled to 0..255.
+std::uint8_t imageGrey(const MapImage& im, int x, int row) {
+  const std::uint32_t colours = im.channels >= 3 ? 3 : 1;
+  double sum = 0.0;
+  for (std::uint32_t c = 0; c < colours; ++c) {
+    sum += im.sample(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(row), c);
+  }
+  return static_cast<std::uint8_t>(std::lround(255.0 * sum / (colours * im.maxval)));
+}
+
 }  // namespace
 
 core::Result<std::vector<std::uint8_t>> renderPreview(const core::OccupancyGrid& grid,
@@ -26,10 +36,15 @@ core::Result<std::vector<std::uint8_t>> renderPreview(const core::OccupancyGrid&
   const int w = static_cast<int>(grid.width);
   const int h = static_cast<int>(grid.height);
   cv::Mat grey(h, w, CV_8UC1);
+  const MapImage* im = params.image;
+  if (im && (im->width != grid.width || im->height != grid.height ||
+             im->samples.size() != std::size_t{im->width} * im->height * im->channels)) {
+    return core::makeError("preview: the image does not match the grid");
+  }
   for (int y = 0; y < h; ++y) {
     const std::int8_t* src = grid.data.data() + static_cast<std::size_t>(y) * grid.width;
     std::uint8_t* dst = grey.ptr<std::uint8_t>(h - 1 - y);  // image row 0 is the top
-    for (int x = 0; x < w; ++x) dst[x] = shade(src[x]);
+    for (int x = 0; x < w; ++x) dst[x] = im ? imageGrey(*im, x, h - 1 - y) : shade(src[x]);
   }
   const double scale = std::clamp(static_cast<double>(std::max(params.max_side, 16)) /
                                       std::max(w, h), 0.01, 3.0);

@@ -13,3 +13,9 @@ pecman_add_test(mapping_test
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(mapping_test PRIVATE -Wno-restrict)
 endif()
+
+# The CLI as a function (pecman::map2walls exists when the tools are built).
+if(TARGET pecman::map2walls)
+  target_sources(mapping_test PRIVATE map2walls_test.cpp)
+  target_link_libraries(mapping_test PRIVATE pecman::map2walls)
+endif()

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "central/mapping/testing/synthetic_grid.hpp"
+#include "shared/core/rng.hpp"
 
 namespace pecman::mapping {
 namespace {
@@ -314,6 +315,30 @@ TEST(GridWalls, EmptyAndFullGrids) {
   ASSERT_TRUE(dot.ok());
   ASSERT_EQ(dot->segments.size(), 1u);
   EXPECT_EQ(dot->segments[0].a, Vec2(0.5, 0.5));
+}
+
+TEST(GridWalls, RandomGridsGiveWallsInsideTheBounds) {
+  core::Rng rng(99);
+  for (int round = 0; round < 300; ++round) {
+    const auto w = static_cast<std::uint32_t>(1 + rng.below(40));
+    const auto h = static_cast<std::uint32_t>(1 + rng.below(40));
+    auto g = makeGrid(w, h, rng.uniform(0.01, 2.0),
+                      0, core::Pose2{rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-7, 7)});
+    for (auto& v : g.data) v = static_cast<std::int8_t>(static_cast<int>(rng.below(256)) - 128);
+    ExtractParams p;
+    p.unknown_is_wall = rng.below(2) == 0;
+    p.thin = !p.unknown_is_wall && rng.below(4) == 0;
+    p.closing_cells = static_cast<int>(rng.below(3));
+    p.tolerance = rng.uniform(0.0, 3.0) * g.resolution;
+    p.min_segment_length = rng.below(2) == 0 ? 0.0 : rng.uniform(0.0, 5.0) * g.resolution;
+    p.transform = core::Pose2{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-4, 4)};
+    auto r = extractWalls(g, p);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    for (const Segment& s : r->segments) {
+      ASSERT_TRUE(r->bounds.contains(s.a, 1e-6) && r->bounds.contains(s.b, 1e-6)) << round;
+    }
+    ASSERT_TRUE(toWallMap(*r).ok()) << round;
+  }
 }
 
 }  // namespace

@@ -146,7 +146,8 @@ TEST(MapYaml, HostileInputIsRefusedNotCrashed) {
     unsigned x = seed;
     for (int i = 0; i < 300; ++i) {
       x = x * 1103515245u + 12345u;
-      t += static_cast<char>(" :-[]{}#\n'\"&*!|>abc019.,?"[(x >> 16) % 27]);
+      static constexpr char kAlphabet[] = " :-[]{}#\n'\"&*!|>abc019.,?";
+      t += kAlphabet[(x >> 16) % (sizeof(kAlphabet) - 1)];
     }
     (void)parseMapYaml(t, "fuzz");
   }

@@ -93,11 +93,10 @@ TEST(WallDiff, PointsAreCoveredByNearbyWalls) {
   const DiffParams dp;
   EXPECT_TRUE(diffWalls(known, std::vector<Segment>{seg(0.5, 0.08, 0.5, 0.08)}, dp).empty());
   EXPECT_EQ(diffWalls(known, std::vector<Segment>{seg(0.5, 0.2, 0.5, 0.2)}, dp).size(), 1u);
-  // A known point covers nothing.
-  EXPECT_EQ(diffWalls(std::vector<Segment>{seg(0.5, 0, 0.5, 0)},
-                      std::vector<Segment>{seg(0, 0, 1, 0)}, dp)
-                .size(),
-            1u);
+  // A known point covers no wall, but the same point again.
+  const std::vector<Segment> point = {seg(0.5, 0, 0.5, 0)};
+  EXPECT_EQ(diffWalls(point, std::vector<Segment>{seg(0, 0, 1, 0)}, dp).size(), 1u);
+  EXPECT_TRUE(diffWalls(point, std::vector<Segment>{seg(0.55, 0.05, 0.55, 0.05)}, dp).empty());
 }
 
 TEST(WallDiff, NonFiniteInputIsSkipped) {
