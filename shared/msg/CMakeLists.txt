@@ -76,12 +76,17 @@ endif()
 
 set(PECMAN_DDS_LOOPBACK_CONFIG ${PROJECT_SOURCE_DIR}/config/dds/cyclonedds-loopback.xml
     CACHE INTERNAL "Cyclone config keeping all traffic on 127.0.0.1")
+set(PECMAN_DDS_TSAN_SUPPRESSIONS_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/dds/testing/tsan_suppressions.cpp
+    CACHE INTERNAL "ThreadSanitizer suppressions for the uninstrumented libddsc (a source file)")
 
 # pecman_add_dds_test(<name> SOURCES .. DEPS .. [LABELS ..] [TIMEOUT s])
 #   Like pecman_add_test, but every ctest entry also gets
 #   CYCLONEDDS_URI=file://<repo>/config/dds/cyclonedds-loopback.xml, so DDS
-#   traffic stays on 127.0.0.1. Default label: integration. Pair it with
-#   pecman::dds_testing's testDomainId() so parallel tests never share a domain.
+#   traffic stays on 127.0.0.1, and compiles in the TSan suppressions for the
+#   uninstrumented libddsc (dds/testing/tsan_suppressions.cpp; no effect
+#   without -fsanitize=thread). Default label: integration. Pair it with
+#   pecman::dds_testing's testParticipantOptions() so parallel tests never
+#   share a domain.
 function(pecman_add_dds_test name)
   cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT A_LABELS)
@@ -90,7 +95,7 @@ function(pecman_add_dds_test name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 120)
   endif()
-  add_executable(${name} ${A_SOURCES})
+  add_executable(${name} ${A_SOURCES} ${PECMAN_DDS_TSAN_SUPPRESSIONS_SOURCE})
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main GTest::gmock
                         pecman::warnings)
   target_compile_definitions(${name} PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,7 @@
 add_library(pecman_msg_test_cases STATIC message_cases.cpp)
 target_link_libraries(pecman_msg_test_cases PUBLIC pecman::dds GTest::gtest PRIVATE pecman::warnings)
 
-add_executable(dds_echo_peer dds_echo_peer.cpp)
+add_executable(dds_echo_peer dds_echo_peer.cpp ${PECMAN_DDS_TSAN_SUPPRESSIONS_SOURCE})
 target_link_libraries(dds_echo_peer PRIVATE pecman::dds pecman::warnings)
 set_target_properties(dds_echo_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
