@@ -71,6 +71,8 @@ class Endpoint {
   /// Blocks (on a waitset, no polling) until at least `count` remote readers
   /// (for a writer) or writers (for a reader) match. Error on timeout, with
   /// the incompatible-QoS count and last policy to explain a non-match.
+  /// Reading the status resets Cyclone's "changed" flags: use one waiter
+  /// (waitForMatched or status()) per endpoint at a time.
   Result<void> waitForMatched(std::uint32_t count, std::chrono::nanoseconds timeout) const;
   /// Readers: true once an unread sample is available, false on timeout.
   Result<bool> waitForData(std::chrono::nanoseconds timeout) const;
