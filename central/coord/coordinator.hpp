@@ -1,0 +1,107 @@
+// Coordinator: the Global King layer (PECMAN Phase 4, narrow-corridor
+// coordination), one call per control step.
+//
+//   King selection  the highest-priority active agent (Params::weights);
+//                   priorities within tie_tolerance of the best are a tie,
+//                   broken by a seeded draw. The King keeps the crown until
+//                   it reaches its goal (becomes inactive); then the next is
+//                   crowned.
+//   King            kKing: follows its own path ignoring other robots. If an
+//                   agent is in the way of its next step, that blocker is
+//                   pushed ahead along the King's heading (kPushed), and each
+//                   agent the pushed one would then touch is pushed in turn
+//                   (chain push). If any agent of the chain would be pushed
+//                   into a wall, the first blocker is scattered sideways
+//                   instead (scatter_step per step) and the King holds while
+//                   it is still in the way.
+//   Near the King   a non-King agent within flee_radius of the King that is
+//                   inside the tube around the King's path ahead flees: to
+//                   its side of the path, the other side, or the first
+//                   direction (most away from the King first) whose probe is
+//                   free of walls (kFlee). Once clear of the tube it holds
+//                   (kHold). An agent in the way of a fleeing agent is made
+//                   to flee the same way (inheritance).
+//   Far from it     kFollow: its own path, other robots as dynamic obstacles
+//                   (the planner's job).
+// The layer changes positions/targets only; it never touches a planning
+// tree (a pushed agent's planner replans from where it ends up).
+//
+// Pure: no threads, no clocks (time is passed in), no IO. Not thread-safe
+// (one Coordinator per coordinator thread). Scratch buffers are kept between
+// calls, so a steady fleet size allocates nothing after the first steps.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "central/coord/params.hpp"
+#include "central/coord/types.hpp"
+#include "shared/core/fleet_types.hpp"
+#include "shared/core/result.hpp"
+#include "shared/core/rng.hpp"
+
+namespace pecman::coord {
+
+class Coordinator {
+ public:
+  /// Fails (naming the field) if the parameters are invalid.
+  static core::Result<Coordinator> create(const Params& params);
+
+  /// One step: writes one command per agent into `out` (same order as
+  /// in.agents). Errors (nothing written): out.size() != agents.size(),
+  /// dt not finite/positive, an agent with a non-finite position, goal or
+  /// velocity, a non-positive radius or max speed, or a duplicate id.
+  core::Result<StepReport> step(const Input& in, std::span<core::CoordCommand> out);
+
+  /// Id of the current King, -1 if none yet.
+  int kingId() const { return king_id_; }
+  const Params& params() const { return params_; }
+  /// The priority an agent gets under these parameters.
+  double priority(const AgentState& a) const;
+
+ private:
+  explicit Coordinator(const Params& params) : params_(params), rng_(params.seed) {}
+
+  struct Motion {           // the King's predicted motion this step
+    Vec2 from{0.0, 0.0};
+    Vec2 to{0.0, 0.0};
+    Vec2 dir{0.0, 0.0};     // unit heading; zero if the King does not move
+    bool moving = false;
+  };
+  struct Move {             // a planned displacement of one agent
+    int idx = -1;
+    Vec2 target{0.0, 0.0};
+  };
+
+  core::Result<void> check(const Input& in, std::size_t n_out) const;
+  int selectKing(const Input& in, bool& crowned);
+  Motion kingMotion(const AgentState& king, double dt) const;
+  void buildTube(const AgentState& king);
+
+  // push.cpp
+  void resolvePushes(const Input& in, int king, const Motion& m, std::span<core::CoordCommand> out,
+                     StepReport& rep);
+  bool planChain(const Input& in, int king, int first, const Motion& m);
+  bool scatter(const Input& in, int king, int first, const Motion& m, Vec2& target) const;
+
+  // flee.cpp
+  void planFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
+  bool fleeDirection(const Input& in, int king, int i, Vec2& dir) const;
+  void inheritFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
+
+  Params params_;
+  core::Rng rng_;
+  int king_id_ = -1;
+  // Per-agent state kept across steps, indexed like the input (rebuilt when
+  // the ids change): the last flee direction (hysteresis).
+  std::vector<int> ids_;
+  std::vector<Vec2> flee_dir_;
+  // scratch
+  std::vector<Vec2> tube_;       // the King's path ahead (King position first)
+  std::vector<Move> chain_;
+  std::vector<int> ties_;
+  std::vector<int> blockers_;
+  std::vector<char> pushed_;     // per agent: displaced by a push this step
+};
+
+}  // namespace pecman::coord

@@ -1,0 +1,113 @@
+// Non-King behaviour: flee (left, right, first non-wall direction), hold,
+// follow beyond the flee radius, flee inheritance.
+#include <gtest/gtest.h>
+
+#include "coord_world.hpp"
+
+namespace pecman::coord {
+namespace {
+
+using core::CoordMode;
+using testing::makeCoordinator;
+using testing::World;
+
+int addKing(World& w) {
+  const int k = w.add(Vec2(0, 0), Vec2(15, 0));
+  w.agents[k].criticality = 1.0;
+  return k;
+}
+
+TEST(Flee, AnAgentOnTheKingsPathFleesToItsOwnSide) {
+  World w;
+  addKing(w);
+  const int a = w.add(Vec2(3.0, 0.2), Vec2(-10, 0.2));  // slightly left of the path
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
+  EXPECT_EQ(r->fleeing, 1);
+  EXPECT_GT(w.out[a].target.y(), 0.2 + 0.5) << "left";
+  EXPECT_NEAR(w.out[a].target.x(), 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(w.out[a].max_speed, 0.0) << "its own speed limit";
+}
+
+TEST(Flee, WithTheLeftSideWalledItFleesRight) {
+  World w;
+  addKing(w);
+  w.wall(Vec2(-5, 1.0), Vec2(15, 1.0));
+  const int a = w.add(Vec2(3.0, 0.2), Vec2(-10, 0.2));
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
+  EXPECT_LT(w.out[a].target.y(), 0.2 - 0.5) << "right";
+}
+
+TEST(Flee, InACorridorItRetreatsAlongTheKingsPath) {
+  World w;
+  addKing(w);
+  w.wall(Vec2(-5, 1.0), Vec2(15, 1.0));
+  w.wall(Vec2(-5, -1.0), Vec2(15, -1.0));
+  const int a = w.add(Vec2(3.0, 0.0), Vec2(-4, 0.0));
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
+  const Vec2 d = w.out[a].target - w.agents[a].pos;
+  EXPECT_GT(d.x(), 0.9 * c.params().flee_step) << "away from the King, down the corridor";
+  EXPECT_LT(std::abs(d.y()), 0.4);
+}
+
+TEST(Flee, OutOfTheWayItHoldsAndBeyondTheRadiusItFollows) {
+  World w;
+  addKing(w);
+  const int beside = w.add(Vec2(2.0, 3.0), Vec2(2.0, 10.0));  // 3 m off the path, 3.6 m away
+  const int far = w.add(Vec2(7.0, 0.0), Vec2(-10, 0.0));      // on the path but 7 m away
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(w.out[beside].mode, CoordMode::kHold);
+  EXPECT_EQ(w.out[far].mode, CoordMode::kFollow);
+  EXPECT_EQ(r->holding, 1);
+}
+
+TEST(Flee, TheAgentInAFleeingAgentsWayFleesToo) {
+  World w;
+  addKing(w);
+  w.wall(Vec2(-5, 1.0), Vec2(15, 1.0));
+  w.wall(Vec2(-5, -1.0), Vec2(15, -1.0));
+  const int front = w.add(Vec2(4.5, 0.0), Vec2(-4, 0.0));
+  const int behind = w.add(Vec2(5.6, 0.0), Vec2(-4, 0.0));  // 5.6 m: beyond the flee radius
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(w.out[front].mode, CoordMode::kFlee);
+  ASSERT_EQ(w.out[behind].mode, CoordMode::kFlee) << "inherited";
+  EXPECT_EQ(r->inherited, 1);
+  EXPECT_GT(w.out[behind].target.x(), w.agents[behind].pos.x());
+}
+
+TEST(Flee, FleeingClearsThePathBeforeTheKingArrives) {
+  // Open room: three agents standing on the King's path. Run the loop; the
+  // King never touches anyone and reaches its goal.
+  World w;
+  addKing(w);
+  w.add(Vec2(4.0, 0.0), Vec2(-10, 0.0));
+  w.add(Vec2(7.0, 0.3), Vec2(-10, 0.3));
+  w.add(Vec2(10.0, -0.3), Vec2(-10, -0.3));
+  Coordinator c = makeCoordinator();
+  double min_gap = 1e9;
+  int steps = 0;
+  for (; steps < 400 && w.agents[0].active; ++steps) {
+    ASSERT_TRUE(w.step(c).ok());
+    w.apply();
+    min_gap = std::min(min_gap, w.minGap());
+  }
+  w.sync();
+  EXPECT_FALSE(w.agents[0].active);
+  EXPECT_GE(min_gap, -1e-9);
+  EXPECT_LT(steps * w.dt, 15.0 / 2.5 + 3.0) << "the King was barely slowed down";
+}
+
+}  // namespace
+}  // namespace pecman::coord
