@@ -15,7 +15,7 @@ cross_arm64_arch() {
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then
     log "adding the arm64 architecture (multiarch)"
     as_root dpkg --add-architecture arm64 || die "dpkg --add-architecture arm64 failed"
-    as_root apt-get update -qq || die "apt-get update failed"
+    as_root apt-get -o DPkg::Lock::Timeout=900 update -qq || die "apt-get update failed"
   fi
 }
 

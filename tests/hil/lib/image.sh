@@ -48,12 +48,12 @@ hil_ensure_arm64_arch() {
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then
     log "adding the arm64 architecture to dpkg/apt (multiarch)"
     as_root dpkg --add-architecture arm64 || die "dpkg --add-architecture arm64 failed"
-    as_root apt-get update -qq || die "apt-get update failed"
+    as_root apt-get -o DPkg::Lock::Timeout=900 update -qq || die "apt-get update failed"
   fi  # lists without arm64 packages: hil_image's failed hil_resolve updates them
   hil_apt_unlock
 }
 
-hil_apt_update() { hil_apt_lock; as_root apt-get update -qq || die "apt-get update failed"; hil_apt_unlock; }
+hil_apt_update() { hil_apt_lock; as_root apt-get -o DPkg::Lock::Timeout=900 update -qq || die "apt-get update failed"; hil_apt_unlock; }
 
 # Sets HIL_KPKG (the kernel package linux-image-arm64:arm64 depends on),
 # HIL_KVER, HIL_BBVER, HIL_CUVER from the apt lists, with one apt-cache call
