@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 pecman_add_library(mapping
   SOURCES map_yaml.cpp map_image.cpp pnm_decode.cpp map_loader.cpp
           wall_cells.cpp polyline.cpp grid_walls.cpp wall_diff.cpp wall_ingest.cpp
+          map_walls.cpp
   DEPS pecman::core
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc yaml-cpp)
 

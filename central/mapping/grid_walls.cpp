@@ -16,7 +16,9 @@ bool finitePose(const core::Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
 
-core::Error gridError(const std::string& what) { return core::Error{"occupancy grid: " + what}; }
+core::Error gridError(const std::string& what) {
+  return core::Error{"occupancy grid: " + what};
+}
 
 std::optional<core::Error> checkGrid(const core::OccupancyGrid& g) {
   if (g.width == 0 || g.height == 0) return gridError("expected width and height > 0");
@@ -25,9 +27,9 @@ std::optional<core::Error> checkGrid(const core::OccupancyGrid& g) {
                      std::to_string(g.width) + " x " + std::to_string(g.height));
   }
   if (g.data.size() != std::size_t{g.width} * g.height) {
-    return gridError("expected width * height = " +
-                     std::to_string(std::size_t{g.width} * g.height) + " values, got " +
-                     std::to_string(g.data.size()));
+    return gridError(
+        "expected width * height = " + std::to_string(std::size_t{g.width} * g.height) +
+        " values, got " + std::to_string(g.data.size()));
   }
   if (!std::isfinite(g.resolution) || !(g.resolution > 0.0)) {
     return gridError("expected a finite resolution > 0 m/cell");
@@ -48,7 +50,9 @@ class CellToFrame {
   core::Vec2 operator()(double x, double y) const {
     return pose_.apply(core::Vec2((x + 0.5) * res_, (y + 0.5) * res_));
   }
-  core::Vec2 corner(double x, double y) const { return pose_.apply(core::Vec2(x * res_, y * res_)); }
+  core::Vec2 corner(double x, double y) const {
+    return pose_.apply(core::Vec2(x * res_, y * res_));
+  }
 
  private:
   core::Pose2 pose_;
@@ -81,7 +85,7 @@ void traceWalls(cv::Mat roi, cv::Point offset, cv::Size grid, const ExtractParam
                      cv::BORDER_CONSTANT, cv::Scalar(0));
   }
   if (p.thin) cv::ximgproc::thinning(roi, roi, cv::ximgproc::THINNING_ZHANGSUEN);
-  out.stats.wall_cells = static_cast<std::uint64_t>(cv::countNonZero(roi));
+  out.stats.mask_cells = static_cast<std::uint64_t>(cv::countNonZero(roi));
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(roi, contours, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE, offset);
   const double min_cells = p.min_segment_length / res;
@@ -157,13 +161,15 @@ core::Result<ExtractedWalls> extractWalls(const core::OccupancyGrid& grid,
   // free space instead (one closed outline per boundary, no duplicate faces
   // to remove, so outlines stay closed).
   cv::Mat mask(static_cast<int>(grid.height), static_cast<int>(grid.width), CV_8UC1);
-  const CellBox box = params.unknown_is_wall ? fillFreeMask(grid, params, mask.ptr<std::uint8_t>(0))
-                                             : fillWallMask(grid, params, mask.ptr<std::uint8_t>(0));
+  const CellBox box = params.unknown_is_wall
+                          ? fillFreeMask(grid, params, mask.ptr<std::uint8_t>(0))
+                          : fillWallMask(grid, params, mask.ptr<std::uint8_t>(0));
   if (box.empty()) return out;
   // Work on the mask's bounding box, padded for the morphology.
   const int pad = params.closing_cells + 1;
-  const cv::Rect rect(cv::Point(std::max(0, box.x0 - pad), std::max(0, box.y0 - pad)),
-                      cv::Point(std::min(mask.cols, box.x1 + pad), std::min(mask.rows, box.y1 + pad)));
+  const cv::Rect rect(
+      cv::Point(std::max(0, box.x0 - pad), std::max(0, box.y0 - pad)),
+      cv::Point(std::min(mask.cols, box.x1 + pad), std::min(mask.rows, box.y1 + pad)));
   try {
     traceWalls(mask(rect), rect.tl(), mask.size(), params, tol / grid.resolution, grid.resolution,
                out);
@@ -172,8 +178,8 @@ core::Result<ExtractedWalls> extractWalls(const core::OccupancyGrid& grid,
   }
   // Duplicates (in cells): faces of thin walls within the tolerance; for the
   // free-space outline only the two sides of one-cell-wide free strips.
-  const double dedupe = params.unknown_is_wall ? std::min(0.75, tol / grid.resolution)
-                                               : tol / grid.resolution;
+  const double dedupe =
+      params.unknown_is_wall ? std::min(0.75, tol / grid.resolution) : tol / grid.resolution;
   DiffParams dp = DiffParams::withTolerance(dedupe);
   dp.max_angle = params.max_angle;
   dp.min_length = 1.0;

@@ -75,9 +75,10 @@ struct ExtractParams {
 };
 
 struct ExtractStats {
-  std::uint64_t wall_cells = 0;     ///< after closing/thinning
-  std::uint64_t contours = 0;       ///< traced contours (after speckle removal)
-  std::uint64_t raw_segments = 0;   ///< polygon edges before dedupe
+  std::uint64_t mask_cells =
+      0;  ///< traced cells (walls; free with unknown_is_wall), after morphology
+  std::uint64_t contours = 0;      ///< traced contours (after speckle removal)
+  std::uint64_t raw_segments = 0;  ///< polygon edges before dedupe
 };
 
 struct ExtractedWalls {

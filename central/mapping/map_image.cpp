@@ -55,12 +55,11 @@ core::Result<MapImage> decodePng(std::span<const std::uint8_t> bytes, std::strin
   const std::uint32_t w = be32(bytes.data() + 16);
   const std::uint32_t h = be32(bytes.data() + 20);
   if (w == 0 || h == 0) return core::makeError(src + ": PNG header: width and height must be > 0");
-  if (w > limits.max_side || h > limits.max_side ||
-      std::uint64_t{w} * h > limits.max_pixels) {
+  if (w > limits.max_side || h > limits.max_side || std::uint64_t{w} * h > limits.max_pixels) {
     std::ostringstream os;
     os << src << ": PNG header: image of " << w << " x " << h
-       << " pixels exceeds the limit (sides <= " << limits.max_side << ", pixels <= "
-       << limits.max_pixels << ")";
+       << " pixels exceeds the limit (sides <= " << limits.max_side
+       << ", pixels <= " << limits.max_pixels << ")";
     return core::makeError(os.str());
   }
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {

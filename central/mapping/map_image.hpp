@@ -22,7 +22,7 @@
 namespace pecman::mapping {
 
 struct ImageLimits {
-  std::uint32_t max_side = 1u << 15;               ///< largest width or height [pixels]
+  std::uint32_t max_side = 1u << 15;                   ///< largest width or height [pixels]
   std::uint64_t max_pixels = std::uint64_t{64} << 20;  ///< largest width * height
 };
 

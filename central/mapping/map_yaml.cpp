@@ -28,8 +28,9 @@ core::Error fail(std::string_view source, int line, const std::string& what) {
 // text at all. Returns the error message, or nothing.
 std::optional<core::Error> guardText(std::string_view text, std::string_view source) {
   if (text.size() > kMaxMapYamlBytes) {
-    return fail(source, 0, "expected a map YAML of at most 65536 bytes, got " +
-                               std::to_string(text.size()) + " bytes");
+    return fail(source, 0,
+                "expected a map YAML of at most 65536 bytes, got " + std::to_string(text.size()) +
+                    " bytes");
   }
   int line = 1;
   int flow = 0;
@@ -102,8 +103,9 @@ class Reader {
       const int line = lineOf(it->first, 1);
       if (!isKnown(key)) continue;
       if (auto [pos, fresh] = seen.emplace(key, line); !fresh) {
-        return fail(source_, line, "key '" + key + "' given twice (first on line " +
-                                       std::to_string(pos->second) + ")");
+        return fail(
+            source_, line,
+            "key '" + key + "' given twice (first on line " + std::to_string(pos->second) + ")");
       }
       if (auto bad = readKey(key, it->second, line)) return *bad;
     }
@@ -112,8 +114,8 @@ class Reader {
     }
     if (!(out_.occupied_thresh > out_.free_thresh)) {
       std::ostringstream os;
-      os << "key 'occupied_thresh': expected a value greater than free_thresh ("
-         << out_.free_thresh << "), got " << out_.occupied_thresh;
+      os << "key 'occupied_thresh': expected a value greater than free_thresh (" << out_.free_thresh
+         << "), got " << out_.occupied_thresh;
       return fail(source_, seen.count("occupied_thresh") ? seen["occupied_thresh"] : 0, os.str());
     }
     return out_;
@@ -138,15 +140,14 @@ class Reader {
     if (key == "origin") return readOrigin(v, line);
     if (key == "negate") return readNegate(v, line);
     if (key == "mode") return readMode(v, line);
-    return readThreshold(key, v, line, key == "occupied_thresh" ? out_.occupied_thresh
-                                                                : out_.free_thresh);
+    return readThreshold(key, v, line,
+                         key == "occupied_thresh" ? out_.occupied_thresh : out_.free_thresh);
   }
 
   std::optional<core::Error> number(const std::string& what, const YAML::Node& v, int line,
                                     double& out) const {
     if (!v.IsScalar() || !toNumber(v.Scalar(), out)) {
-      return fail(source_, lineOf(v, line),
-                  what + ": expected a finite number, got " + shown(v));
+      return fail(source_, lineOf(v, line), what + ": expected a finite number, got " + shown(v));
     }
     return std::nullopt;
   }
@@ -181,7 +182,10 @@ class Reader {
     double xyz[3];
     for (std::size_t i = 0; i < 3; ++i) {
       const std::string what = "key 'origin' element " + std::to_string(i + 1) + " (" +
-                               (i == 0 ? "x" : i == 1 ? "y" : "yaw") + ")";
+                               (i == 0   ? "x"
+                                : i == 1 ? "y"
+                                         : "yaw") +
+                               ")";
       if (auto bad = number(what, v[i], line, xyz[i])) return bad;
       if (i < 2 && std::abs(xyz[i]) > kMaxOriginMagnitude) {
         return fail(source_, lineOf(v[i], line),

@@ -90,12 +90,11 @@ class PnmReader {
 
   std::optional<core::Error> checkLimits(const MapImage& img, const ImageLimits& limits) const {
     const std::uint64_t pixels = std::uint64_t{img.width} * img.height;
-    if (img.width > limits.max_side || img.height > limits.max_side ||
-        pixels > limits.max_pixels) {
+    if (img.width > limits.max_side || img.height > limits.max_side || pixels > limits.max_pixels) {
       std::ostringstream os;
       os << "header: image of " << img.width << " x " << img.height
-         << " pixels exceeds the limit (sides <= " << limits.max_side << ", pixels <= "
-         << limits.max_pixels << ")";
+         << " pixels exceeds the limit (sides <= " << limits.max_side
+         << ", pixels <= " << limits.max_pixels << ")";
       return fail(os.str());
     }
     return std::nullopt;
@@ -112,15 +111,14 @@ class PnmReader {
     const std::size_t have = b_.size() - pos_;
     if (have < need) {
       return fail("pixel data truncated: expected " + std::to_string(need) + " bytes for " +
-                  std::to_string(img.width) + " x " + std::to_string(img.height) +
-                  " pixels, got " + std::to_string(have));
+                  std::to_string(img.width) + " x " + std::to_string(img.height) + " pixels, got " +
+                  std::to_string(have));
     }
     img.samples.resize(count);
     const std::uint8_t* p = b_.data() + pos_;
     for (std::size_t i = 0; i < count; ++i) {
-      const std::uint16_t v = bytes_per == 1 ? p[i]
-                                             : static_cast<std::uint16_t>((p[2 * i] << 8) |
-                                                                          p[2 * i + 1]);
+      const std::uint16_t v =
+          bytes_per == 1 ? p[i] : static_cast<std::uint16_t>((p[2 * i] << 8) | p[2 * i + 1]);
       if (v > img.maxval) return sampleTooBig(img, i, v);
       img.samples[i] = v;
     }

@@ -64,7 +64,9 @@ Line fitChain(std::span<const Vec2> pts, std::size_t i, std::size_t j, double tr
   return Line{c, u};
 }
 
-Vec2 project(const Line& l, const Vec2& p) { return l.c + l.u * l.u.dot(p - l.c); }
+Vec2 project(const Line& l, const Vec2& p) {
+  return l.c + l.u * l.u.dot(p - l.c);
+}
 
 // Where the fitted lines before and after vertex p meet, or p itself.
 Vec2 refinedVertex(const Line& in, const Line& out, const Vec2& p, double eps) {

@@ -46,7 +46,8 @@ class SegmentGrid {
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         if (!small) {
-          const core::Vec2 c(bounds_.min.x() + (x + 0.5) * cell_, bounds_.min.y() + (y + 0.5) * cell_);
+          const core::Vec2 c(bounds_.min.x() + (x + 0.5) * cell_,
+                             bounds_.min.y() + (y + 0.5) * cell_);
           if (core::pointSegmentDistance(c, s) > reach) continue;
         }
         cells_[static_cast<std::size_t>(y) * nx_ + x].push_back(id);

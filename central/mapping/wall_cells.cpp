@@ -60,8 +60,7 @@ void freeEdges(const std::uint8_t* mid, std::uint8_t* dst, std::size_t n, bool e
 }  // namespace
 
 bool gridConsistent(const core::OccupancyGrid& g) {
-  return g.width > 0 && g.height > 0 &&
-         std::uint64_t{g.width} * g.height <= kMaxGridCells &&
+  return g.width > 0 && g.height > 0 && std::uint64_t{g.width} * g.height <= kMaxGridCells &&
          g.data.size() == std::size_t{g.width} * g.height;
 }
 
@@ -121,7 +120,8 @@ CellBox fillFreeMask(const core::OccupancyGrid& g, const ExtractParams& p, std::
   const std::size_t w = g.width;
   for (std::size_t y = 0; y < g.height; ++y) {
     freeRow(g.data.data() + y * w, mask + y * w, w, t);
-    for (std::size_t i = 0; i < w; ++i) mask[y * w + i] = static_cast<std::uint8_t>(-mask[y * w + i]);
+    for (std::size_t i = 0; i < w; ++i)
+      mask[y * w + i] = static_cast<std::uint8_t>(-mask[y * w + i]);
   }
   return boundingBox(mask, w, g.height);
 }

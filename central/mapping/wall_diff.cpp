@@ -15,7 +15,9 @@ using Interval = std::pair<double, double>;
 
 constexpr double kDegenerate = 1e-12;  // [m] shorter segments are points
 
-bool finite(const Segment& s) { return core::isFinite(s.a) && core::isFinite(s.b); }
+bool finite(const Segment& s) {
+  return core::isFinite(s.a) && core::isFinite(s.b);
+}
 
 // Narrows [lo_t, hi_t] to the t where lo <= c0 + t c1 <= hi. False if empty.
 bool clipLinear(double c0, double c1, double lo, double hi, double& lo_t, double& hi_t) {
@@ -138,11 +140,14 @@ double sinOf(const DiffParams& p) {
 }  // namespace
 
 core::Result<void> DiffParams::validate() const {
-  auto bad = [](const char* name, double v) { return !std::isfinite(v) || v < 0.0 ? name : nullptr; };
+  auto bad = [](const char* name, double v) {
+    return !std::isfinite(v) || v < 0.0 ? name : nullptr;
+  };
   for (const char* err : {bad("tolerance", tolerance), bad("max_angle", max_angle),
                           bad("min_length", min_length), bad("overlap", overlap)}) {
-    if (err) return core::makeError(std::string("diff parameter ") + err +
-                                    ": expected a finite value >= 0");
+    if (err)
+      return core::makeError(std::string("diff parameter ") + err +
+                             ": expected a finite value >= 0");
   }
   if (max_angle > M_PI / 2.0) {
     return core::makeError("diff parameter max_angle: expected at most pi/2 rad");

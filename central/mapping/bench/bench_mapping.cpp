@@ -79,10 +79,13 @@ void BM_ExtractRealMap(benchmark::State& state, const char* name, bool unknown_i
   p.unknown_is_wall = unknown_is_wall;
   runExtract(state, realMap(name), p);
 }
-BENCHMARK_CAPTURE(BM_ExtractRealMap, willow, "willow-2010-02-18-0.10", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ExtractRealMap, willow_unknown_is_wall, "willow-2010-02-18-0.10", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExtractRealMap, willow, "willow-2010-02-18-0.10", false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExtractRealMap, willow_unknown_is_wall, "willow-2010-02-18-0.10", true)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMap, intel, "intel", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ExtractRealMap, building_31, "building_31", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExtractRealMap, building_31, "building_31", false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExtractRealMap, warehouse, "warehouse", false)->Unit(benchmark::kMillisecond);
 
 // The ingest of a repeated 4000 x 4000 SLAM grid: extraction plus a diff in

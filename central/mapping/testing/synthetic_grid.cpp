@@ -59,8 +59,10 @@ void roomWalls(core::OccupancyGrid& g, const BuildingParams& p, int lo, int hi, 
     for (int b = lo; b < hi; b += span) {
       const int room_free = span - p.wall - p.door - 4;
       if (room_free <= 0) continue;
-      const int d1 = b + p.wall + 2 + static_cast<int>(rng.below(static_cast<std::uint64_t>(room_free)));
-      const int d2 = b + p.wall + 2 + static_cast<int>(rng.below(static_cast<std::uint64_t>(room_free)));
+      const int d1 =
+          b + p.wall + 2 + static_cast<int>(rng.below(static_cast<std::uint64_t>(room_free)));
+      const int d2 =
+          b + p.wall + 2 + static_cast<int>(rng.below(static_cast<std::uint64_t>(room_free)));
       fillRect(g, a, d1, a + p.wall, d1 + p.door, 0);  // door in the vertical wall
       fillRect(g, d2, a, d2 + p.door, a + p.wall, 0);  // door in the horizontal wall
     }
@@ -75,8 +77,12 @@ void furniture(core::OccupancyGrid& g, const BuildingParams& p, int lo, int hi, 
     const int ry = lo + p.room * static_cast<int>(rng.below(static_cast<std::uint64_t>(rooms)));
     const int w = 8 + static_cast<int>(rng.below(30));
     const int h = 8 + static_cast<int>(rng.below(30));
-    const int x = rx + p.wall + 10 + static_cast<int>(rng.below(static_cast<std::uint64_t>(std::max(1, p.room - w - 2 * p.wall - 20))));
-    const int y = ry + p.wall + 10 + static_cast<int>(rng.below(static_cast<std::uint64_t>(std::max(1, p.room - h - 2 * p.wall - 20))));
+    const int x = rx + p.wall + 10 +
+                  static_cast<int>(rng.below(
+                      static_cast<std::uint64_t>(std::max(1, p.room - w - 2 * p.wall - 20))));
+    const int y = ry + p.wall + 10 +
+                  static_cast<int>(rng.below(
+                      static_cast<std::uint64_t>(std::max(1, p.room - h - 2 * p.wall - 20))));
     if (rng.below(2) == 0) {
       fillRect(g, x, y, x + w, y + h, 100);
     } else {

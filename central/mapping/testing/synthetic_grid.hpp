@@ -27,15 +27,15 @@ void drawLine(core::OccupancyGrid& g, int x0, int y0, int x1, int y1, int thickn
               std::int8_t value = 100);
 
 struct BuildingParams {
-  std::uint32_t size = 4000;   ///< cells per side
-  double resolution = 0.05;    ///< [m/cell]
-  int room = 120;              ///< room pitch [cells]
-  int wall = 3;                ///< wall thickness [cells]
-  int door = 20;               ///< door width [cells]
-  int margin = 100;            ///< unknown border around the building [cells]
-  double clutter = 0.5;        ///< expected furniture boxes per room
-  double speckle = 1e-4;       ///< probability of an isolated occupied cell in free space
-  double roughness = 0.02;     ///< probability of an extra occupied cell along wall faces
+  std::uint32_t size = 4000;  ///< cells per side
+  double resolution = 0.05;   ///< [m/cell]
+  int room = 120;             ///< room pitch [cells]
+  int wall = 3;               ///< wall thickness [cells]
+  int door = 20;              ///< door width [cells]
+  int margin = 100;           ///< unknown border around the building [cells]
+  double clutter = 0.5;       ///< expected furniture boxes per room
+  double speckle = 1e-4;      ///< probability of an isolated occupied cell in free space
+  double roughness = 0.02;    ///< probability of an extra occupied cell along wall faces
   std::uint64_t seed = 1;
 };
 

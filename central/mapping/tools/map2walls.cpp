@@ -19,7 +19,8 @@ namespace {
 using pecman::tools::CliArgs;
 using pecman::tools::CliError;
 
-constexpr const char* kHelp = R"(usage: pecman-map2walls --map FILE.yaml --out FILE.walls [--png PREVIEW.png]
+constexpr const char* kHelp =
+    R"(usage: pecman-map2walls --map FILE.yaml --out FILE.walls [--png PREVIEW.png]
                         [--unknown-is-wall] [--tolerance M] [--min-length M]
                         [--closing N] [--thin] [--transform X,Y,YAW] [--png-size PX]
 
@@ -53,8 +54,9 @@ core::Pose2 parseTransform(const std::string& text) {
     if (i == 2) return core::Pose2{v[0], v[1], v[2]};
     start = comma + 1;
   }
-  throw CliError("option --transform expects X,Y,YAW (three numbers: metres, metres, radians), got '" +
-                 text + "'");
+  throw CliError(
+      "option --transform expects X,Y,YAW (three numbers: metres, metres, radians), got '" + text +
+      "'");
 }
 
 bool writeBytes(const std::string& path, const std::string& bytes) {
@@ -86,15 +88,17 @@ Options parseOptions(int argc, char** argv) {
   if (auto t = a.text("--transform")) o.extract.transform = parseTransform(*t);
   a.finish();
   if (o.extract.tolerance < 0.0) throw CliError("option --tolerance expects a value >= 0 m");
-  if (o.extract.min_segment_length < 0.0) throw CliError("option --min-length expects a value >= 0 m");
+  if (o.extract.min_segment_length < 0.0)
+    throw CliError("option --min-length expects a value >= 0 m");
   return o;
 }
 
 std::string header(const Options& o, const LoadedMap& m) {
   std::ostringstream os;
-  os << "# pecman-map2walls --map " << o.map << (o.extract.unknown_is_wall ? " --unknown-is-wall" : "")
-     << "\n# " << m.grid.width << " x " << m.grid.height << " cells at " << m.grid.resolution
-     << " m/cell; tolerance " << (o.extract.tolerance > 0 ? o.extract.tolerance : 1.5 * m.grid.resolution)
+  os << "# pecman-map2walls --map " << o.map
+     << (o.extract.unknown_is_wall ? " --unknown-is-wall" : "") << "\n# " << m.grid.width << " x "
+     << m.grid.height << " cells at " << m.grid.resolution << " m/cell; tolerance "
+     << (o.extract.tolerance > 0 ? o.extract.tolerance : 1.5 * m.grid.resolution)
      << " m; transform " << o.extract.transform.x << "," << o.extract.transform.y << ","
      << o.extract.transform.yaw << "\n";
   return os.str();
@@ -142,8 +146,9 @@ int map2wallsMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (auto bytes = readFileBytes(map->image_path, kMaxImageFileBytes)) {
       if (auto img = decodeMapImage(*bytes, map->image_path)) image = std::move(*img);
     }
-    auto png = renderPreview(map->grid, walls->segments,
-                             PreviewParams{o.png_size, o.extract.transform, image ? &*image : nullptr});
+    auto png =
+        renderPreview(map->grid, walls->segments,
+                      PreviewParams{o.png_size, o.extract.transform, image ? &*image : nullptr});
     if (!png || !writeBytes(*o.png, std::string(png->begin(), png->end()))) {
       err << "pecman-map2walls: " << *o.png << ": cannot write the preview"
           << (png ? "" : ": " + png.error().message) << "\n";

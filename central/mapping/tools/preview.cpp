@@ -46,10 +46,11 @@ core::Result<std::vector<std::uint8_t>> renderPreview(const core::OccupancyGrid&
     std::uint8_t* dst = grey.ptr<std::uint8_t>(h - 1 - y);  // image row 0 is the top
     for (int x = 0; x < w; ++x) dst[x] = im ? imageGrey(*im, x, h - 1 - y) : shade(src[x]);
   }
-  const double scale = std::clamp(static_cast<double>(std::max(params.max_side, 16)) /
-                                      std::max(w, h), 0.01, 3.0);
+  const double scale =
+      std::clamp(static_cast<double>(std::max(params.max_side, 16)) / std::max(w, h), 0.01, 3.0);
   cv::Mat base;
-  cv::resize(grey, base, cv::Size(), scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_NEAREST);
+  cv::resize(grey, base, cv::Size(), scale, scale,
+             scale < 1.0 ? cv::INTER_AREA : cv::INTER_NEAREST);
   cv::Mat img;
   cv::cvtColor(base, img, cv::COLOR_GRAY2BGR);
   // Planning frame -> cell coordinates -> image pixels.

@@ -6,17 +6,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "central/mapping/map_image.hpp"
 #include "shared/core/geometry.hpp"
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
-#include "central/mapping/map_image.hpp"
 #include "shared/core/sensor_types.hpp"
 
 namespace pecman::mapping::tools {
 
 struct PreviewParams {
-  int max_side = 1200;     ///< the longer image side [px]; small maps are enlarged up to 3x
-  core::Pose2 transform;   ///< the transform the walls were extracted with
+  int max_side = 1200;    ///< the longer image side [px]; small maps are enlarged up to 3x
+  core::Pose2 transform;  ///< the transform the walls were extracted with
   /// The map's own image as background (shows faint walls the thresholds
   /// miss); nullptr: the grid's cell values. Must match the grid's size.
   const MapImage* image = nullptr;

@@ -63,8 +63,7 @@ TEST_P(GridWallsProperty, WallsFollowTheWallCellsAndLeaveFreeSpaceOpen) {
 
 INSTANTIATE_TEST_SUITE_P(
     Buildings, GridWallsProperty,
-    ::testing::Values(Case{"default", 1.5, false, {}, {}},
-                      Case{"fine", 1.0, false, {}, {}},
+    ::testing::Values(Case{"default", 1.5, false, {}, {}}, Case{"fine", 1.0, false, {}, {}},
                       Case{"coarse", 3.0, false, {}, {}},
                       Case{"unknown_is_wall", 1.5, true, {}, {}},
                       Case{"rotated", 1.5, false, {-10.0, 4.0, 2.5}, {3.0, -7.0, -1.0}}),

@@ -49,8 +49,10 @@ core::OccupancyGrid room(int t, const core::Pose2& origin = {}) {
 std::vector<Segment> roomCentreLines(int t) {
   const double c = 0.1 * (t / 2.0);  // wall centre inset from the outer box
   const double x0 = 1.0 + c, x1 = 5.0 - c, y0 = 0.5 + c, y1 = 3.5 - c;
-  return {{Vec2(x0, y0), Vec2(x1, y0)}, {Vec2(x1, y0), Vec2(x1, y1)},
-          {Vec2(x1, y1), Vec2(x0, y1)}, {Vec2(x0, y1), Vec2(x0, y0)}};
+  return {{Vec2(x0, y0), Vec2(x1, y0)},
+          {Vec2(x1, y0), Vec2(x1, y1)},
+          {Vec2(x1, y1), Vec2(x0, y1)},
+          {Vec2(x0, y1), Vec2(x0, y0)}};
 }
 
 TEST(GridWalls, ThinRoomGivesFourWallsOnTheCellCentres) {
@@ -322,8 +324,8 @@ TEST(GridWalls, RandomGridsGiveWallsInsideTheBounds) {
   for (int round = 0; round < 300; ++round) {
     const auto w = static_cast<std::uint32_t>(1 + rng.below(40));
     const auto h = static_cast<std::uint32_t>(1 + rng.below(40));
-    auto g = makeGrid(w, h, rng.uniform(0.01, 2.0),
-                      0, core::Pose2{rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-7, 7)});
+    auto g = makeGrid(w, h, rng.uniform(0.01, 2.0), 0,
+                      core::Pose2{rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-7, 7)});
     for (auto& v : g.data) v = static_cast<std::int8_t>(static_cast<int>(rng.below(256)) - 128);
     ExtractParams p;
     p.unknown_is_wall = rng.below(2) == 0;

@@ -35,7 +35,8 @@ const std::string kBuilding = test::realMapsDir() + "/building_31.yaml";
 
 TEST(Map2Walls, WritesALoadableWallsFileAndAPreview) {
   test::TempDir dir;
-  const auto r = run({"--map", kBuilding, "--out", dir.file("b.walls"), "--png", dir.file("b.png")});
+  const auto r =
+      run({"--map", kBuilding, "--out", dir.file("b.walls"), "--png", dir.file("b.png")});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("693 x 648 cells"), std::string::npos) << r.out;
   auto walls = core::loadWallsFile(dir.file("b.walls"));
@@ -60,8 +61,9 @@ TEST(Map2Walls, WritesALoadableWallsFileAndAPreview) {
 
 TEST(Map2Walls, TransformAndOptions) {
   test::TempDir dir;
-  const auto r = run({"--map", kBuilding, "--out", dir.file("t.walls"), "--transform", "100,-5,1.5707963267948966",
-                      "--tolerance", "0.1", "--min-length", "0.3", "--unknown-is-wall"});
+  const auto r = run({"--map", kBuilding, "--out", dir.file("t.walls"), "--transform",
+                      "100,-5,1.5707963267948966", "--tolerance", "0.1", "--min-length", "0.3",
+                      "--unknown-is-wall"});
   ASSERT_EQ(r.status, 0) << r.err;
   auto walls = core::loadWallsFile(dir.file("t.walls"));
   ASSERT_TRUE(walls.ok()) << walls.error().message;

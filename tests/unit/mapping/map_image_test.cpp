@@ -25,7 +25,8 @@ std::string errorOf(const std::vector<std::uint8_t>& b, const ImageLimits& lim =
 
 TEST(MapImage, BinaryPgmWithGimpComment) {
   const std::vector<int> px = {0, 10, 205, 254, 255, 128};
-  auto r = decodeMapImage(test::pgmP5(3, 2, 255, px, "# CREATOR: GIMP PNM Filter Version 1.1"), "a");
+  auto r =
+      decodeMapImage(test::pgmP5(3, 2, 255, px, "# CREATOR: GIMP PNM Filter Version 1.1"), "a");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->width, 3u);
   EXPECT_EQ(r->height, 2u);
@@ -89,12 +90,15 @@ TEST(MapImage, PngGreyColourAlphaAndSixteenBit) {
 }
 
 TEST(MapImage, FormatErrors) {
-  EXPECT_EQ(errorOf({}), "img: unrecognised image format (expected PGM/PPM with magic P2, P3, P5, "
-                         "P6, or PNG), got an empty file");
-  EXPECT_EQ(errorOf(bytes("GIF89a")), "img: unrecognised image format (expected PGM/PPM with magic "
-                                      "P2, P3, P5, P6, or PNG), got first bytes 47 49 46 38");
-  EXPECT_EQ(errorOf(bytes("P4\n1 1\n\x01")), "img: PBM bitmaps (P1/P4) are not supported; expected "
-                                            "PGM (P2/P5), PPM (P3/P6) or PNG");
+  EXPECT_EQ(errorOf({}),
+            "img: unrecognised image format (expected PGM/PPM with magic P2, P3, P5, "
+            "P6, or PNG), got an empty file");
+  EXPECT_EQ(errorOf(bytes("GIF89a")),
+            "img: unrecognised image format (expected PGM/PPM with magic "
+            "P2, P3, P5, P6, or PNG), got first bytes 47 49 46 38");
+  EXPECT_EQ(errorOf(bytes("P4\n1 1\n\x01")),
+            "img: PBM bitmaps (P1/P4) are not supported; expected "
+            "PGM (P2/P5), PPM (P3/P6) or PNG");
   EXPECT_EQ(errorOf(bytes("P7\nWIDTH 1\n")),
             "img: unsupported Netpbm variant; expected the magic 'P2', 'P3', 'P5' or 'P6'");
 }
@@ -104,8 +108,9 @@ TEST(MapImage, PnmHeaderErrorsNameTheLine) {
             "img:3: header: expected the image width (a positive integer), got 'x'");
   EXPECT_EQ(errorOf(bytes("P5\n0 2\n255\n")),
             "img:2: header: expected the image width (a positive integer), got '0'");
-  EXPECT_EQ(errorOf(bytes("P5\n2\n")),
-            "img:3: header: expected the image height (a positive integer), got the end of the file");
+  EXPECT_EQ(
+      errorOf(bytes("P5\n2\n")),
+      "img:3: header: expected the image height (a positive integer), got the end of the file");
   EXPECT_EQ(errorOf(bytes("P5 2 2 0\n")),
             "img:1: header: expected maxval (an integer in 1..65535), got '0'");
   EXPECT_EQ(errorOf(bytes("P5 2 2 65536\n")),
@@ -152,8 +157,9 @@ TEST(MapImage, PngErrors) {
     huge[static_cast<std::size_t>(i) + 2] = 0x9c;
     huge[static_cast<std::size_t>(i) + 3] = 0x40;
   }
-  EXPECT_EQ(errorOf(huge), "img: PNG header: image of 40000 x 40000 pixels exceeds the limit (sides "
-                           "<= 32768, pixels <= 67108864)");
+  EXPECT_EQ(errorOf(huge),
+            "img: PNG header: image of 40000 x 40000 pixels exceeds the limit (sides "
+            "<= 32768, pixels <= 67108864)");
   auto zero = good;
   for (int i = 16; i < 20; ++i) zero[static_cast<std::size_t>(i)] = 0;
   EXPECT_EQ(errorOf(zero), "img: PNG header: width and height must be > 0");
@@ -166,8 +172,8 @@ TEST(MapImage, MutatedFilesNeverCrash) {
   std::vector<int> px(64);
   for (int i = 0; i < 64; ++i) px[static_cast<std::size_t>(i)] = i * 4;
   cv::Mat grey(8, 8, CV_8UC1, cv::Scalar(100));
-  const std::vector<std::vector<std::uint8_t>> seeds = {test::pgmP5(8, 8, 255, px),
-                                                        bytes(test::pgmP2(8, 8, 255, px)), png(grey)};
+  const std::vector<std::vector<std::uint8_t>> seeds = {
+      test::pgmP5(8, 8, 255, px), bytes(test::pgmP2(8, 8, 255, px)), png(grey)};
   unsigned x = 12345;
   int decoded = 0;
   for (const auto& seed : seeds) {

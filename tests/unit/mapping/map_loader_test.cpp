@@ -41,7 +41,7 @@ TEST(MapLoader, RowsAreFlippedAndOriginKept) {
   EXPECT_DOUBLE_EQ(g->origin.yaw, 0.25);
   EXPECT_EQ(g->at(0, 1), 100);  // image top-left is grid (0, height-1)
   EXPECT_EQ(g->at(1, 1), 0);
-  EXPECT_EQ(g->at(0, 0), 0);    // image bottom-left is grid (0, 0)
+  EXPECT_EQ(g->at(0, 0), 0);  // image bottom-left is grid (0, 0)
   EXPECT_EQ(g->at(1, 0), -1);
 }
 
@@ -173,7 +173,8 @@ TEST(MapLoader, FileErrorsNameTheFiles) {
   EXPECT_NE(folder.error().message.find("cannot open: not a file"), std::string::npos);
 
   test::writeFile(dir.file("junk.pgm"), std::string("not an image"));
-  test::writeFile(dir.file("j.yaml"), std::string("image: junk.pgm\nresolution: 1\norigin: [0,0,0]\n"));
+  test::writeFile(dir.file("j.yaml"),
+                  std::string("image: junk.pgm\nresolution: 1\norigin: [0,0,0]\n"));
   auto junk = loadMap(dir.file("j.yaml"));
   ASSERT_FALSE(junk.ok());
   EXPECT_EQ(junk.error().message.rfind(dir.file("junk.pgm") + ": unrecognised image format", 0), 0u)

@@ -45,19 +45,24 @@ TEST(MapYaml, DefaultsAndUnknownKeys) {
 
 TEST(MapYaml, RealMapQuirks) {
   // building_31: two spaces and a "0." literal; warehouse: mode key; stata: yaw 3.14.
-  auto b = parseMapYaml("image: b.png\nresolution: 0.05\norigin:  [-26.00000, -11.0000, 0.]\n"
-                        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "b");
+  auto b = parseMapYaml(
+      "image: b.png\nresolution: 0.05\norigin:  [-26.00000, -11.0000, 0.]\n"
+      "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+      "b");
   ASSERT_TRUE(b.ok()) << b.error().message;
   EXPECT_DOUBLE_EQ(b->origin.x, -26.0);
   EXPECT_DOUBLE_EQ(b->origin.y, -11.0);
   EXPECT_DOUBLE_EQ(b->origin.yaw, 0.0);
-  auto s = parseMapYaml("image: s.pgm\nresolution: 0.05\norigin: [1, 2, 3.14]\nnegate: true\n"
-                        "mode: raw\r\n", "s");
+  auto s = parseMapYaml(
+      "image: s.pgm\nresolution: 0.05\norigin: [1, 2, 3.14]\nnegate: true\n"
+      "mode: raw\r\n",
+      "s");
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_DOUBLE_EQ(s->origin.yaw, 3.14);
   EXPECT_TRUE(s->negate);
   EXPECT_EQ(s->mode, MapMode::kRaw);
-  auto block = parseMapYaml("image: s.pgm\nresolution: 0.05\norigin:\n  - 1\n  - +2\n  - -3\n", "s");
+  auto block =
+      parseMapYaml("image: s.pgm\nresolution: 0.05\norigin:\n  - 1\n  - +2\n  - -3\n", "s");
   ASSERT_TRUE(block.ok()) << block.error().message;
   EXPECT_DOUBLE_EQ(block->origin.y, 2.0);
   EXPECT_DOUBLE_EQ(block->origin.yaw, -3.0);
@@ -119,14 +124,17 @@ TEST(MapYaml, BadValuesNameLineKeyAndExpectation) {
 }
 
 TEST(MapYaml, SyntaxAndShapeErrors) {
-  EXPECT_EQ(errorOf(""), "m.yaml:1: expected a mapping of map_server keys (image, resolution, "
-                         "origin, ...), got nothing");
-  EXPECT_EQ(errorOf("- a\n- b\n"), "m.yaml:1: expected a mapping of map_server keys (image, "
-                                   "resolution, origin, ...), got a list");
+  EXPECT_EQ(errorOf(""),
+            "m.yaml:1: expected a mapping of map_server keys (image, resolution, "
+            "origin, ...), got nothing");
+  EXPECT_EQ(errorOf("- a\n- b\n"),
+            "m.yaml:1: expected a mapping of map_server keys (image, "
+            "resolution, origin, ...), got a list");
   const std::string bad = errorOf("image: a.pgm\norigin: [0, 0, 0\nresolution: 1\n");
   EXPECT_EQ(bad.rfind("m.yaml:", 0), 0u) << bad;
   EXPECT_NE(bad.find("invalid YAML"), std::string::npos) << bad;
-  EXPECT_EQ(errorOf(std::string_view("image: a\0b\n", 11)), "m.yaml:1: unexpected NUL byte (is this a binary file?)");
+  EXPECT_EQ(errorOf(std::string_view("image: a\0b\n", 11)),
+            "m.yaml:1: unexpected NUL byte (is this a binary file?)");
 }
 
 TEST(MapYaml, HostileInputIsRefusedNotCrashed) {
@@ -136,7 +144,8 @@ TEST(MapYaml, HostileInputIsRefusedNotCrashed) {
             "m.yaml:1: nesting of [ ] / { } deeper than 16");
   std::string dashes;
   for (int i = 0; i < 40; ++i) dashes += "- ";
-  EXPECT_EQ(errorOf(dashes + "x\n"), "m.yaml:1: more than 16 nested '-' / '?' indicators on one line");
+  EXPECT_EQ(errorOf(dashes + "x\n"),
+            "m.yaml:1: more than 16 nested '-' / '?' indicators on one line");
   std::string deep;
   for (int i = 0; i < 200; ++i) deep += std::string(static_cast<std::size_t>(i), ' ') + "k:\n";
   EXPECT_NE(errorOf(deep).find("indentation deeper than 128 columns"), std::string::npos);

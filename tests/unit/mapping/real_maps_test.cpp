@@ -10,6 +10,7 @@
 
 #include "central/mapping/grid_walls.hpp"
 #include "central/mapping/map_loader.hpp"
+#include "central/mapping/map_walls.hpp"
 #include "tests/unit/mapping/test_util.hpp"
 #include "tests/unit/mapping/wall_checks.hpp"
 
@@ -38,22 +39,68 @@ struct RealMap {
 // previews (docs/img/mapping-*.png). Wall ranges: see docs/MAPPING.md.
 const std::vector<RealMap>& realMaps() {
   static const std::vector<RealMap> maps = {
-      {"building_31", 693, 648, 0.05, {-26, -11, 0}, 0.0391, 0.9599, 0.0010,
-       {{{0.23, 1.58}, 5.5}, {{-3.52, 1.28}, 2.2}, {{4.03, -3.47}, 2.3}, {{-14.52, -2.53}, 1.2},
+      {"building_31",
+       693,
+       648,
+       0.05,
+       {-26, -11, 0},
+       0.0391,
+       0.9599,
+       0.0010,
+       {{{0.23, 1.58}, 5.5},
+        {{-3.52, 1.28}, 2.2},
+        {{4.03, -3.47}, 2.3},
+        {{-14.52, -2.53}, 1.2},
         {{0.38, 11.58}, 5.5}},
-       900, 1900},
-      {"intel", 579, 581, 0.1, {0, 0, 0}, 0.0890, 0.5736, 0.3374,
-       {{{11.05, 8.75}, 3.0}, {{39.45, 8.05}, 2.0}, {{9.75, 44.85}, 3.2}, {{44.75, 35.75}, 2.5},
-        {{33.25, 47.55}, 3.1}, {{35.05, 29.95}, 1.3}},
-       1600, 3400},
-      {"warehouse", 1006, 1674, 0.03, {-15.1, -25, 0}, 0.0184, 0.8446, 0.1371,
-       {{{-12.45, -22.41}, 2.3}, {{2.08, -20.48}, 2.8}, {{-3.05, 3.06}, 4.7}, {{11.22, 13.84}, 3.5},
-        {{-0.56, 22.14}, 2.8}, {{-6.12, -12.42}, 1.7}},
-       800, 1800},
-      {"willow-2010-02-18-0.10", 566, 608, 0.1, {0, 0, 0}, 0.0016, 0.3173, 0.6811,
-       {{{17.45, 16.35}, 1.9}, {{20.25, 38.45}, 2.0}, {{41.85, 39.85}, 1.8}, {{29.95, 8.85}, 1.6},
+       900,
+       1900},
+      {"intel",
+       579,
+       581,
+       0.1,
+       {0, 0, 0},
+       0.0890,
+       0.5736,
+       0.3374,
+       {{{11.05, 8.75}, 3.0},
+        {{39.45, 8.05}, 2.0},
+        {{9.75, 44.85}, 3.2},
+        {{44.75, 35.75}, 2.5},
+        {{33.25, 47.55}, 3.1},
+        {{35.05, 29.95}, 1.3}},
+       1600,
+       3400},
+      {"warehouse",
+       1006,
+       1674,
+       0.03,
+       {-15.1, -25, 0},
+       0.0184,
+       0.8446,
+       0.1371,
+       {{{-12.45, -22.41}, 2.3},
+        {{2.08, -20.48}, 2.8},
+        {{-3.05, 3.06}, 4.7},
+        {{11.22, 13.84}, 3.5},
+        {{-0.56, 22.14}, 2.8},
+        {{-6.12, -12.42}, 1.7}},
+       800,
+       1800},
+      {"willow-2010-02-18-0.10",
+       566,
+       608,
+       0.1,
+       {0, 0, 0},
+       0.0016,
+       0.3173,
+       0.6811,
+       {{{17.45, 16.35}, 1.9},
+        {{20.25, 38.45}, 2.0},
+        {{41.85, 39.85}, 1.8},
+        {{29.95, 8.85}, 1.6},
         {{34.85, 16.35}, 1.7}},
-       50, 544},
+       50,
+       544},
   };
   return maps;
 }
@@ -216,16 +263,36 @@ TEST(RealMapsWillow, OutlineIsClosed) {
     const int area = cv::floodFill(fill, cell(seed), 128, nullptr, 0, 0, 4);
     bool edge = false;
     for (int x = 0; x < fill.cols; ++x) {
-      edge = edge || fill.at<std::uint8_t>(0, x) == 128 || fill.at<std::uint8_t>(fill.rows - 1, x) == 128;
+      edge = edge || fill.at<std::uint8_t>(0, x) == 128 ||
+             fill.at<std::uint8_t>(fill.rows - 1, x) == 128;
     }
     for (int y = 0; y < fill.rows; ++y) {
-      edge = edge || fill.at<std::uint8_t>(y, 0) == 128 || fill.at<std::uint8_t>(y, fill.cols - 1) == 128;
+      edge = edge || fill.at<std::uint8_t>(y, 0) == 128 ||
+             fill.at<std::uint8_t>(y, fill.cols - 1) == 128;
     }
     EXPECT_FALSE(edge) << "leak from " << seed.transpose();
     // The enclosed region is the building's free space (not a small pocket).
     EXPECT_GT(static_cast<double>(area), 0.5 * static_cast<double>(free_cells));
     EXPECT_LT(static_cast<double>(area), 1.2 * static_cast<double>(free_cells));
   }
+}
+
+TEST(RealMapsOneCall, LoadMapAsWallsMatchesTheSteps) {
+  const std::string yaml = test::realMapsDir() + "/warehouse.yaml";
+  ExtractParams p;
+  p.transform = core::Pose2{5.0, 5.0, 0.5};
+  auto map = loadMapAsWalls(yaml, p, 0.5);
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  auto steps = extractWalls(load("warehouse").grid, p);
+  ASSERT_TRUE(steps.ok());
+  ASSERT_EQ(map->size(), steps->segments.size());
+  EXPECT_EQ(map->wall(0).a, steps->segments[0].a);
+  EXPECT_DOUBLE_EQ(map->bounds().min.x(), steps->bounds.min.x());
+  EXPECT_DOUBLE_EQ(map->cellSize(), 0.5);
+  p.closing_cells = -1;
+  auto bad = loadMapAsWalls(yaml, p);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, yaml + ": wall extraction: closing_cells: expected 0..50");
 }
 
 TEST(RealMapsIntel, ThresholdsMakeTheBackgroundUnknown) {

@@ -12,7 +12,9 @@
 
 namespace pecman::mapping::test {
 
-inline std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+inline std::vector<std::uint8_t> bytes(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 /// Binary PGM (P5); samples row-major from the top, 2 bytes each if maxval > 255.
 inline std::vector<std::uint8_t> pgmP5(int w, int h, int maxval, const std::vector<int>& samples,
@@ -66,8 +68,12 @@ inline void writeFile(const std::string& path, const std::vector<std::uint8_t>& 
   f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
   ASSERT_TRUE(f.good()) << path;
 }
-inline void writeFile(const std::string& path, const std::string& s) { writeFile(path, bytes(s)); }
+inline void writeFile(const std::string& path, const std::string& s) {
+  writeFile(path, bytes(s));
+}
 
-inline std::string realMapsDir() { return std::string(PECMAN_SOURCE_DIR) + "/tests/data/maps"; }
+inline std::string realMapsDir() {
+  return std::string(PECMAN_SOURCE_DIR) + "/tests/data/maps";
+}
 
 }  // namespace pecman::mapping::test

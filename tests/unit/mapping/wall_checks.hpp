@@ -23,7 +23,8 @@ class WallChecks {
     cells_ = wallCells(g, p);
     traversable_.resize(cells_.size());
     for (std::size_t i = 0; i < cells_.size(); ++i) {
-      traversable_[i] = p.unknown_is_wall ? (g.data[i] >= 0 && g.data[i] < p.free_below) : !cells_[i];
+      traversable_[i] =
+          p.unknown_is_wall ? (g.data[i] >= 0 && g.data[i] < p.free_below) : !cells_[i];
     }
     cv::Mat not_wall(static_cast<int>(g.height), static_cast<int>(g.width), CV_8UC1);
     for (std::size_t i = 0; i < cells_.size(); ++i) not_wall.data[i] = cells_[i] ? 0 : 255;
@@ -57,7 +58,8 @@ class WallChecks {
     const int w = static_cast<int>(g_.width), h = static_cast<int>(g_.height);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
-        if (!wall(x, y) || !(open(x - 1, y) || open(x + 1, y) || open(x, y - 1) || open(x, y + 1))) {
+        if (!wall(x, y) ||
+            !(open(x - 1, y) || open(x + 1, y) || open(x, y - 1) || open(x, y + 1))) {
           continue;
         }
         const double d = map_->nearestWallDistance(centre(x, y), 50.0 * g_.resolution);
@@ -87,8 +89,8 @@ class WallChecks {
       const int y = static_cast<int>(rng.below(g_.height));
       if (!open(x, y)) continue;
       const double d_cells = std::min(30.0, static_cast<double>(dist_.at<float>(y, x)));
-      const double d_walls = map_->nearestWallDistance(centre(x, y), 31.0 * g_.resolution) /
-                             g_.resolution;
+      const double d_walls =
+          map_->nearestWallDistance(centre(x, y), 31.0 * g_.resolution) / g_.resolution;
       worst = std::min(worst, d_walls - d_cells);
     }
     return worst;
@@ -101,7 +103,8 @@ class WallChecks {
     y = static_cast<int>(std::floor(c.y()));
   }
   core::Vec2 centre(int x, int y) const {
-    return to_cells_.inverse().apply(core::Vec2((x + 0.5) * g_.resolution, (y + 0.5) * g_.resolution));
+    return to_cells_.inverse().apply(
+        core::Vec2((x + 0.5) * g_.resolution, (y + 0.5) * g_.resolution));
   }
   bool wall(int x, int y) const {
     if (x < 0 || y < 0 || x >= static_cast<int>(g_.width) || y >= static_cast<int>(g_.height)) {
@@ -119,8 +122,10 @@ class WallChecks {
  private:
   double pointToCells(const core::Vec2& p) const {
     const core::Vec2 c = to_cells_.apply(p) / g_.resolution - core::Vec2(0.5, 0.5);
-    const int x = std::clamp(static_cast<int>(std::lround(c.x())), 0, static_cast<int>(g_.width) - 1);
-    const int y = std::clamp(static_cast<int>(std::lround(c.y())), 0, static_cast<int>(g_.height) - 1);
+    const int x =
+        std::clamp(static_cast<int>(std::lround(c.x())), 0, static_cast<int>(g_.width) - 1);
+    const int y =
+        std::clamp(static_cast<int>(std::lround(c.y())), 0, static_cast<int>(g_.height) - 1);
     return static_cast<double>(dist_.at<float>(y, x)) + (c - core::Vec2(x, y)).norm();
   }
 

@@ -13,7 +13,9 @@ namespace {
 using core::Segment;
 using core::Vec2;
 
-Segment seg(double ax, double ay, double bx, double by) { return {Vec2(ax, ay), Vec2(bx, by)}; }
+Segment seg(double ax, double ay, double bx, double by) {
+  return {Vec2(ax, ay), Vec2(bx, by)};
+}
 
 void expectSeg(const Segment& got, const Segment& want, double tol = 1e-9) {
   EXPECT_LT(core::dist(got.a, want.a), tol) << got.a.transpose() << " vs " << want.a.transpose();
@@ -67,8 +69,8 @@ TEST(WallDiff, ObliqueWallsDoNotCover) {
   expectSeg(out[0], seg(0, 0, 10, 0));
   // 10 degrees is parallel enough at the default 20, not at 5.
   const double a = 10.0 * M_PI / 180.0;
-  const std::vector<Segment> tilted = {seg(-0.5 * std::cos(a), -0.5 * std::sin(a),
-                                           0.5 * std::cos(a), 0.5 * std::sin(a))};
+  const std::vector<Segment> tilted = {
+      seg(-0.5 * std::cos(a), -0.5 * std::sin(a), 0.5 * std::cos(a), 0.5 * std::sin(a))};
   const std::vector<Segment> fresh = {seg(-0.2, 0, 0.2, 0)};
   EXPECT_TRUE(diffWalls(tilted, fresh, dp).empty());
   DiffParams strict = dp;
@@ -183,7 +185,8 @@ TEST(WallDiff, PropertyEveryPointIsCoveredOrNew) {
     for (const Segment& o : out) {
       // The fresh segment it came from: the one containing it.
       const auto src = std::find_if(fresh.begin(), fresh.end(), [&](const Segment& s) {
-        return core::pointSegmentDistance(o.a, s) < 1e-9 && core::pointSegmentDistance(o.b, s) < 1e-9;
+        return core::pointSegmentDistance(o.a, s) < 1e-9 &&
+               core::pointSegmentDistance(o.b, s) < 1e-9;
       });
       ASSERT_NE(src, fresh.end());
       for (int k = 1; k < 10; ++k) EXPECT_FALSE(covered(o.at(k / 10.0), *src)) << "round " << round;
@@ -212,8 +215,8 @@ TEST(WallDiff, WallMapAndSpanAgreeAndKnownOrderDoesNotMatter) {
 }
 
 TEST(WallDiff, DedupeKeepsTheLongestAndInputOrder) {
-  const std::vector<Segment> walls = {seg(0, 0, 4, 0),    seg(4, 0.05, 0, 0.05),  // reversed copy
-                                      seg(0, 3, 0, 5),    seg(-1, 0.02, 6, 0.02),  // the longest
+  const std::vector<Segment> walls = {seg(0, 0, 4, 0), seg(4, 0.05, 0, 0.05),   // reversed copy
+                                      seg(0, 3, 0, 5), seg(-1, 0.02, 6, 0.02),  // the longest
                                       seg(0, 3, 0, 5)};
   const auto out = dedupeWalls(walls, DiffParams{});
   ASSERT_EQ(out.size(), 2u);

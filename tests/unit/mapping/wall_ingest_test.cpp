@@ -27,7 +27,7 @@ core::OccupancyGrid slam(int explored, int pad = 0) {
   fillRect(g, x0, y0, x0 + 160, y0 + 80, 100);
   fillRect(g, x0 + 2, y0 + 2, x0 + 158, y0 + 78, 0);
   fillRect(g, x0 + explored, y0 - 1, x0 + 161, y0 + 81, -1);  // not seen yet
-  fillRect(g, x0 + 30, y0 + 40, x0 + 31, y0 + 41, 100);          // a point obstacle
+  fillRect(g, x0 + 30, y0 + 40, x0 + 31, y0 + 41, 100);       // a point obstacle
   return g;
 }
 

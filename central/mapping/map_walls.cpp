@@ -1,0 +1,16 @@
+#include "central/mapping/map_walls.hpp"
+
+namespace pecman::mapping {
+
+core::Result<core::WallMap> loadMapAsWalls(const std::string& yaml_path,
+                                           const ExtractParams& params, double cell_size) {
+  auto map = loadMap(yaml_path);
+  if (!map) return map.error();
+  auto walls = extractWalls(map->grid, params);
+  if (!walls) return core::makeError(yaml_path + ": " + walls.error().message);
+  auto wall_map = toWallMap(*walls, cell_size);
+  if (!wall_map) return core::makeError(yaml_path + ": " + wall_map.error().message);
+  return std::move(*wall_map);
+}
+
+}  // namespace pecman::mapping

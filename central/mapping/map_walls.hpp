@@ -1,0 +1,20 @@
+// One call from a map_server map to a WallMap: what `pecman-sim --map` and
+// tests need (loadMap + extractWalls + toWallMap).
+#pragma once
+
+#include <string>
+
+#include "central/mapping/grid_walls.hpp"
+#include "central/mapping/map_loader.hpp"
+#include "shared/core/wall_map.hpp"
+
+namespace pecman::mapping {
+
+/// The walls of the map_server map `yaml_path` in the planning frame of
+/// `params.transform`, with the grid's bounds. `cell_size` is the WallMap
+/// index resolution [m]. Errors name the YAML (or image) file.
+core::Result<core::WallMap> loadMapAsWalls(const std::string& yaml_path,
+                                           const ExtractParams& params = {},
+                                           double cell_size = 1.0);
+
+}  // namespace pecman::mapping
