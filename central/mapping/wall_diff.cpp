@@ -15,7 +15,9 @@ using Interval = std::pair<double, double>;
 
 constexpr double kDegenerate = 1e-12;  // [m] shorter segments are points
 
-bool finite(const Segment& s) { return core::isFinite(s.a) && core::isFinite(s.b); }
+bool finite(const Segment& s) {
+  return core::isFinite(s.a) && core::isFinite(s.b);
+}
 
 // Narrows [lo_t, hi_t] to the t where lo <= c0 + t c1 <= hi. False if empty.
 bool clipLinear(double c0, double c1, double lo, double hi, double& lo_t, double& hi_t) {
@@ -93,8 +95,7 @@ void diffOne(const Segment& s, const Known& known, const std::vector<std::uint32
              std::vector<Segment>& out) {
   if (s.length() < kDegenerate) {
     for (const std::uint32_t k : cand) {
-      const Segment& w = known[k];
-      if (w.length() >= kDegenerate && core::pointSegmentDistance(s.a, w) <= p.tolerance) return;
+      if (core::pointSegmentDistance(s.a, known[k]) <= p.tolerance) return;
     }
     out.push_back(s);
     return;
@@ -139,11 +140,14 @@ double sinOf(const DiffParams& p) {
 }  // namespace
 
 core::Result<void> DiffParams::validate() const {
-  auto bad = [](const char* name, double v) { return !std::isfinite(v) || v < 0.0 ? name : nullptr; };
+  auto bad = [](const char* name, double v) {
+    return !std::isfinite(v) || v < 0.0 ? name : nullptr;
+  };
   for (const char* err : {bad("tolerance", tolerance), bad("max_angle", max_angle),
                           bad("min_length", min_length), bad("overlap", overlap)}) {
-    if (err) return core::makeError(std::string("diff parameter ") + err +
-                                    ": expected a finite value >= 0");
+    if (err)
+      return core::makeError(std::string("diff parameter ") + err +
+                             ": expected a finite value >= 0");
   }
   if (max_angle > M_PI / 2.0) {
     return core::makeError("diff parameter max_angle: expected at most pi/2 rad");
@@ -157,14 +161,12 @@ std::vector<Segment> diffWalls(std::span<const Segment> known, std::span<const S
   const auto region = boundsOf(fresh, p.tolerance + 1e-6);
   if (!region) return out;
   // Index only the known walls that can matter.
-  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance));
   std::vector<Segment> near;
   for (const Segment& k : known) {
-    if (finite(k) && overlaps(boxOf(k, 0.0), *region)) {
-      grid.add(static_cast<std::uint32_t>(near.size()), k);
-      near.push_back(k);
-    }
+    if (finite(k) && overlaps(boxOf(k, 0.0), *region)) near.push_back(k);
   }
+  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance, near.size()));
+  for (std::size_t i = 0; i < near.size(); ++i) grid.add(static_cast<std::uint32_t>(i), near[i]);
   const double sin_max = sinOf(p);
   std::vector<std::uint32_t> cand;
   std::vector<Interval> scratch;
@@ -198,7 +200,7 @@ std::vector<Segment> dedupeWalls(std::span<const Segment> walls, const DiffParam
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return walls[a].length() > walls[b].length();
   });
-  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance));
+  SegmentGrid grid(*region, SegmentGrid::suggestCell(*region, p.tolerance, walls.size()));
   std::vector<Segment> accepted;
   std::vector<std::uint32_t> owner;
   const double sin_max = sinOf(p);
