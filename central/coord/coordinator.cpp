@@ -79,16 +79,39 @@ int Coordinator::selectKing(const Input& in, bool& crowned) {
 }
 
 Coordinator::Motion Coordinator::kingMotion(const AgentState& king, double dt) const {
+  // The follower moves max_speed * dt along its path (robot first); the
+  // heading is towards the pure-pursuit carrot.
   Motion m;
   m.from = king.pos;
   m.to = king.pos;
-  const Vec2 c = detail::carrot(king.path, king.pos, params_.lookahead);
-  const Vec2 d = c - king.pos;
-  if (king.path.size() < 2 || d.norm() < 1e-9) return m;
-  m.dir = unitOrZero(d);
-  m.to = king.pos + m.dir * std::min(king.max_speed * dt, d.norm());
-  m.moving = true;
+  if (king.path.size() < 2) return m;
+  double left = king.max_speed * dt;
+  Vec2 to = king.path.back();
+  for (std::size_t i = 0; i + 1 < king.path.size(); ++i) {
+    const double len = core::dist(king.path[i], king.path[i + 1]);
+    if (left <= len) {
+      to = len > 0.0 ? Vec2(king.path[i] + (king.path[i + 1] - king.path[i]) * (left / len))
+                     : king.path[i];
+      break;
+    }
+    left -= len;
+  }
+  Vec2 dir = unitOrZero(detail::carrot(king.path, king.pos, params_.lookahead) - king.pos);
+  if (dir.isZero()) dir = unitOrZero(to - king.pos);
+  if (dir.isZero()) return m;
+  m.dir = dir;
+  m.to = to;
+  m.moving = core::dist(to, king.pos) > 1e-9;
   return m;
+}
+
+bool Coordinator::hitsParked(const Input& in, int self, const core::Segment& sweep, double r) const {
+  for (std::size_t j = 0; j < in.agents.size(); ++j) {
+    const AgentState& c = in.agents[j];
+    if (c.active || static_cast<int>(j) == self) continue;
+    if (core::pointSegmentDistance(c.pos, sweep) < r + c.radius) return true;
+  }
+  return false;
 }
 
 void Coordinator::buildTube(const AgentState& king) {

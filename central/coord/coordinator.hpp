@@ -76,6 +76,9 @@ class Coordinator {
   core::Result<void> check(const Input& in, std::size_t n_out) const;
   int selectKing(const Input& in, bool& crowned);
   Motion kingMotion(const AgentState& king, double dt) const;
+  /// True if a disc of radius r swept along `sweep` touches a parked
+  /// (inactive) agent other than `self`.
+  bool hitsParked(const Input& in, int self, const core::Segment& sweep, double r) const;
   void buildTube(const AgentState& king);
 
   // push.cpp

@@ -59,8 +59,9 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
   const bool ahead = s > 1e-9 && !t.isZero();
   const Vec2 ref = ahead ? t : away;  // the retreat direction
   auto usable = [&](const Vec2& u) {
-    return !u.isZero() && u.dot(away) > -0.5 &&
-           moveClear(in.walls, a.pos, a.pos + u * params_.flee_step, a.radius);
+    const Vec2 to = a.pos + u * params_.flee_step;
+    return !u.isZero() && u.dot(away) > -0.5 && moveClear(in.walls, a.pos, to, a.radius) &&
+           !hitsParked(in, i, core::Segment{a.pos, to}, a.radius);
   };
   if (!t.isZero()) {
     // Left or right of the King's path: its own side first (hysteresis: the
@@ -119,7 +120,10 @@ void Coordinator::inheritFlees(const Input& in, int king, std::span<core::CoordC
           continue;
         }
         Vec2 v = u;
-        if (!moveClear(in.walls, b.pos, b.pos + v * params_.flee_step, b.radius) &&
+        const Vec2 to = b.pos + v * params_.flee_step;
+        const bool straight = moveClear(in.walls, b.pos, to, b.radius) &&
+                              !hitsParked(in, static_cast<int>(j), core::Segment{b.pos, to}, b.radius);
+        if (!straight &&
             !fleeDirection(in, king, static_cast<int>(j), v)) {
           out[i] = hold(a, king);  // its way is blocked by an agent that cannot move
           --rep.fleeing;

@@ -71,8 +71,9 @@ bool Coordinator::planChain(const Input& in, int king, int first, const Motion& 
   for (std::size_t q = 0; q < chain_.size(); ++q) {
     const Move mv = chain_[q];
     const AgentState& P = in.agents[mv.idx];
-    if (!moveClear(in.walls, P.pos, mv.target, P.radius)) return false;
     const core::Segment sweep{P.pos, mv.target};
+    if (!moveClear(in.walls, P.pos, mv.target, P.radius)) return false;
+    if (hitsParked(in, mv.idx, sweep, P.radius)) return false;  // as good as a wall
     for (std::size_t j = 0; j < in.agents.size(); ++j) {
       const AgentState& C = in.agents[j];
       if (static_cast<int>(j) == king || !C.active || pushed_[j]) continue;
@@ -111,7 +112,7 @@ bool Coordinator::scatter(const Input& in, int king, int first, const Motion& m,
     bool free = true;
     for (std::size_t j = 0; j < in.agents.size() && free; ++j) {
       const AgentState& C = in.agents[j];
-      if (static_cast<int>(j) == first || static_cast<int>(j) == king || !C.active) continue;
+      if (static_cast<int>(j) == first || static_cast<int>(j) == king) continue;
       free = core::dist(t, C.pos) >= B.radius + C.radius;
     }
     if (!free) continue;

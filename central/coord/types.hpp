@@ -21,7 +21,10 @@ struct AgentState {
   Vec2 goal{0.0, 0.0};
   double radius = 0.5;          ///< disc radius [m], > 0
   double max_speed = 2.5;       ///< [m/s], > 0
-  bool active = true;           ///< false once at its goal: ignored (not an obstacle)
+  /// false once at its goal: parked. A parked agent is never King, never
+  /// pushed and never told to move, but it is still physically there: no
+  /// push, scatter or flee moves anyone into it.
+  bool active = true;
   /// Remaining distance to the goal [m] (along the path if known). NaN: use
   /// the straight-line distance.
   double dist_to_goal = 0.0;

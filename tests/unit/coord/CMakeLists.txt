@@ -1,3 +1,10 @@
 pecman_add_test(coord_test
   SOURCES king_select_test.cpp push_test.cpp flee_test.cpp
   DEPS pecman::coord)
+
+# Sim-side tests (tools/sim/corridor): only when the tools are built.
+if(TARGET pecman_corridor)
+  pecman_add_test(corridor_test
+    SOURCES orca_test.cpp corridor_layers_test.cpp
+    DEPS pecman::corridor)
+endif()

@@ -91,6 +91,23 @@ TEST(KingPush, AChainAgainstAWallScattersTheFirstBlocker) {
   EXPECT_EQ(w.out[0].mode, CoordMode::kHold);
 }
 
+TEST(KingPush, AParkedAgentIsAsGoodAsAWall) {
+  World w;
+  addKing(w, Vec2(2.0, 0.0));
+  const int b = w.add(Vec2(1.05, 0.0), Vec2(-10, 0));
+  const int parked = w.add(Vec2(2.2, 0.0), Vec2(2.2, 0.0));  // at its goal: inactive
+  Params p;
+  p.flee_radius = 0.1;
+  Coordinator c = makeCoordinator(p);
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(w.agents[parked].active);
+  EXPECT_EQ(r->scattered, 1) << "the blocker cannot be pushed into the parked agent";
+  EXPECT_EQ(w.out[parked].mode, CoordMode::kFollow) << "a parked agent is never moved";
+  ASSERT_EQ(w.out[b].mode, CoordMode::kPushed);
+  EXPECT_GE(core::dist(w.out[b].target, w.agents[parked].pos), 1.0);
+}
+
 TEST(KingPush, AKingBehindAChainAtAWallStillReachesItsGoalWithoutContact) {
   World w;
   addKing(w, Vec2(2.0, 0.0));
