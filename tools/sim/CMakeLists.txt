@@ -12,6 +12,8 @@ pecman_add_library(cli
   SOURCES cli_args.cpp
   DEPS pecman::core)
 
+# The corridor stress test (issue 4; tools/sim/corridor, owned by coord).
+add_subdirectory(corridor)
 
 # Rendering (OpenCV) for --render and the docs' pictures.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
@@ -22,5 +24,5 @@ target_include_directories(pecman_sim_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS
 
 add_executable(pecman-sim main.cpp cmd_plan.cpp cmd_smart_bench.cpp cmd_corridor.cpp cmd_run.cpp
                world_options.cpp)
-target_link_libraries(pecman-sim PRIVATE pecman::sim pecman::sim_render pecman::mapping pecman::cli
-                      nlohmann_json::nlohmann_json pecman::warnings)
+target_link_libraries(pecman-sim PRIVATE pecman::sim pecman::sim_render pecman::corridor
+                      pecman::mapping pecman::cli nlohmann_json::nlohmann_json pecman::warnings)
