@@ -198,9 +198,11 @@ class Reader {
 
   std::optional<core::Error> readNegate(const YAML::Node& v, int line) {
     const std::string s = v.IsScalar() ? v.Scalar() : std::string();
-    if (s == "0" || s == "false" || s == "False" || s == "FALSE") {
+    double num = -1.0;
+    const bool numeric = toNumber(s, num);  // 0, 1, 0.0, 1.0 ...
+    if ((numeric && num == 0.0) || s == "false" || s == "False" || s == "FALSE") {
       out_.negate = false;
-    } else if (s == "1" || s == "true" || s == "True" || s == "TRUE") {
+    } else if ((numeric && num == 1.0) || s == "true" || s == "True" || s == "TRUE") {
       out_.negate = true;
     } else {
       return fail(source_, lineOf(v, line),

@@ -60,6 +60,9 @@ TEST(MapYaml, RealMapQuirks) {
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_DOUBLE_EQ(s->origin.yaw, 3.14);
   EXPECT_TRUE(s->negate);
+  auto n = parseMapYaml("image: s.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1.0\n", "n");
+  ASSERT_TRUE(n.ok()) << n.error().message;
+  EXPECT_TRUE(n->negate);
   EXPECT_EQ(s->mode, MapMode::kRaw);
   auto block =
       parseMapYaml("image: s.pgm\nresolution: 0.05\norigin:\n  - 1\n  - +2\n  - -3\n", "s");

@@ -295,6 +295,45 @@ TEST(RealMapsOneCall, LoadMapAsWallsMatchesTheSteps) {
   EXPECT_EQ(bad.error().message, yaml + ": wall extraction: closing_cells: expected 0..50");
 }
 
+// The same map as PNG, binary PGM and plain PGM (the hidden levinelobby map
+// is a plain P2), and with a yaw of 3.14 (as the hidden stata_basement):
+// the grids are identical and the walls are the rotated walls.
+TEST(RealMapsEncodings, PngP5AndP2GiveTheSameGrid) {
+  const auto& ref = load("building_31");
+  auto bytes = readFileBytes(ref.image_path, 1 << 24);
+  ASSERT_TRUE(bytes.ok());
+  auto img = decodeMapImage(*bytes, ref.image_path);
+  ASSERT_TRUE(img.ok());
+  ASSERT_EQ(img->channels, 1u);
+  std::vector<int> px(img->samples.begin(), img->samples.end());
+  const int w = static_cast<int>(img->width), h = static_cast<int>(img->height);
+  test::TempDir dir;
+  test::writeFile(dir.file("b5.pgm"), test::pgmP5(w, h, 255, px));
+  test::writeFile(dir.file("b2.pgm"), test::pgmP2(w, h, 255, px, 17));
+  const std::string keys =
+      "resolution: 0.05\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  test::writeFile(dir.file("b5.yaml"), "image: b5.pgm\norigin: [-26, -11, 0]\n" + keys);
+  test::writeFile(dir.file("b2.yaml"), "image: b2.pgm\norigin: [-26, -11, 3.14]\n" + keys);
+  auto p5 = loadMap(dir.file("b5.yaml"));
+  auto p2 = loadMap(dir.file("b2.yaml"));
+  ASSERT_TRUE(p5.ok()) << p5.error().message;
+  ASSERT_TRUE(p2.ok()) << p2.error().message;
+  EXPECT_EQ(p5->grid.data, ref.grid.data);
+  EXPECT_EQ(p2->grid.data, ref.grid.data);
+  auto straight = extractWalls(p5->grid, {});
+  auto turned = extractWalls(p2->grid, {});
+  ASSERT_TRUE(straight.ok() && turned.ok());
+  ASSERT_EQ(straight->segments.size(), turned->segments.size());
+  // Rotating about the origin corner by 3.14 rad.
+  const core::Pose2 o5 = p5->grid.origin, o2 = p2->grid.origin;
+  const core::Pose2 rot = o2.compose(o5.inverse());
+  for (std::size_t i = 0; i < straight->segments.size(); ++i) {
+    EXPECT_LT(core::dist(rot.apply(straight->segments[i].a), turned->segments[i].a), 1e-9);
+  }
+  auto map = toWallMap(*turned);
+  ASSERT_TRUE(map.ok()) << map.error().message;
+}
+
 TEST(RealMapsIntel, ThresholdsMakeTheBackgroundUnknown) {
   const auto& m = load("intel");
   // Background grey 230: occ = 25/255 = 0.098, between 0.05 and 0.2.
