@@ -1,0 +1,106 @@
+// buildWorld: walls sources, automatic and explicit starts, start checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "tools/world/world_builder.hpp"
+
+namespace pecman::world {
+namespace {
+
+std::string writeBox() {
+  const std::string path = ::testing::TempDir() + "/world_builder_box.walls";
+  std::ofstream(path) << "bounds 10 10\n0 0 10 0\n10 0 10 10\n10 10 0 10\n0 10 0 0\n5 0 5 4\n";
+  return path;
+}
+
+WorldConfig boxConfig() {
+  WorldConfig c;
+  c.source = "test.yaml";
+  c.world.walls_file = writeBox();
+  RobotParams a;
+  a.name = "robot1";
+  a.start = core::Pose2{2.0, 2.0, 0.0};
+  RobotParams b;
+  b.name = "robot2";
+  b.start = core::Pose2{8.0, 2.0, 1.0};
+  b.goal = core::Vec2(8.0, 8.0);
+  c.robots = {a, b};
+  return c;
+}
+
+TEST(WorldBuilder, WallsFileWithExplicitStarts) {
+  const auto w = buildWorld(boxConfig());
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  EXPECT_EQ(w->walls.size(), 5u);
+  ASSERT_EQ(w->starts.size(), 2u);
+  EXPECT_DOUBLE_EQ(w->starts[1].yaw, 1.0);
+  EXPECT_FALSE(w->goals[0].has_value());
+  ASSERT_TRUE(w->goals[1].has_value());
+  EXPECT_DOUBLE_EQ(w->goals[1]->y(), 8.0);
+}
+
+TEST(WorldBuilder, ScenarioGivesCrossModeStartsFacingTheGoals) {
+  WorldConfig c;
+  c.source = "test.yaml";
+  c.world.scenario = "building";
+  c.world.seed = 3;
+  for (int i = 1; i <= 3; ++i) {
+    RobotParams r;
+    r.name = "robot" + std::to_string(i);
+    c.robots.push_back(r);
+  }
+  const auto w = buildWorld(c);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  EXPECT_EQ(w->walls.size(), 41u);  // Table I: building has 41 walls
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_TRUE(w->goals[i].has_value());
+    const core::Vec2 d = *w->goals[i] - w->starts[i].position();
+    EXPECT_NEAR(w->starts[i].yaw, std::atan2(d.y(), d.x()), 1e-12);
+    EXPECT_GT(d.norm(), 10.0);
+  }
+  // Same seed, same world.
+  const auto again = buildWorld(c);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->walls.walls()[7].a, w->walls.walls()[7].a);
+}
+
+TEST(WorldBuilder, StartInsideAWallIsAnErrorNamingTheRobot) {
+  WorldConfig c = boxConfig();
+  c.robots[1].start = core::Pose2{5.2, 2.0, 0.0};  // 0.2 m from the wall x = 5
+  const auto w = buildWorld(c);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().message.find("robots[1].start (5.200, 2.000) lies in or within the robot radius of a wall"),
+            std::string::npos)
+      << w.error().message;
+}
+
+TEST(WorldBuilder, OverlappingStartsAndOutsideStartsAreErrors) {
+  WorldConfig c = boxConfig();
+  c.robots[1].start = core::Pose2{2.5, 2.5, 0.0};
+  auto w = buildWorld(c);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().message.find("robots[1].start (2.500, 2.500) overlaps robots[0] (robot1)"), std::string::npos)
+      << w.error().message;
+  c = boxConfig();
+  c.robots[0].start = core::Pose2{-3.0, 2.0, 0.0};
+  w = buildWorld(c);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().message.find("robots[0].start (-3.000, 2.000) is not inside the world bounds"),
+            std::string::npos)
+      << w.error().message;
+}
+
+TEST(WorldBuilder, MissingWallsFileIsAnErrorNamingTheKey) {
+  WorldConfig c = boxConfig();
+  c.world.walls_file = "/nonexistent/x.walls";
+  const auto w = buildWorld(c);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.error().message.find("world.walls"), std::string::npos) << w.error().message;
+  EXPECT_NE(w.error().message.find("/nonexistent/x.walls"), std::string::npos) << w.error().message;
+}
+
+}  // namespace
+}  // namespace pecman::world
