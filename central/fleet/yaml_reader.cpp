@@ -12,6 +12,7 @@ std::string join(const std::string& path, std::string_view key) {
 }
 
 std::string location(const YAML::Node& n) {
+  if (!n.IsDefined()) return {};  // a missing key: no position to show
   const YAML::Mark m = n.Mark();
   std::string out;
   if (m.line < 0) return out;
@@ -37,11 +38,13 @@ core::Error Reader::keyError(std::string_view key, std::string_view what) const 
 }
 
 bool Reader::has(std::string_view key) const {
-  return node_.IsMap() && node_[std::string(key)].IsDefined() && !node_[std::string(key)].IsNull();
+  const YAML::Node& self = node_;
+  return self.IsMap() && self[std::string(key)].IsDefined() && !self[std::string(key)].IsNull();
 }
 
 Reader Reader::child(std::string_view key) const {
-  YAML::Node n = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
+  const YAML::Node& self = node_;  // const lookup: never inserts the key
+  YAML::Node n = self.IsMap() ? self[std::string(key)] : YAML::Node(YAML::NodeType::Undefined);
   return Reader(n, join(path_, key), source_);
 }
 
