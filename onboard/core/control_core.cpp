@@ -1,6 +1,8 @@
 #include "onboard/core/control_core.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace pecman::onboard {
@@ -79,6 +81,21 @@ SupervisorInputs ControlCore::inputs() const {
   in.motor_fault = link_.feedback().fault;
   in.external = external_ || external_can_;
   return in;
+}
+
+double ControlCore::nextDeadline(double t) const {
+  const SupervisorInputs in = inputs();
+  const SupervisorParams& sp = p_.supervisor;
+  double next = std::numeric_limits<double>::infinity();
+  const auto consider = [&](bool enabled, double stamp, double timeout) {
+    const double d = stamp + timeout;  // stale once t - stamp > timeout
+    if (enabled && std::isfinite(stamp) && d >= t) next = std::min(next, d);
+  };
+  consider(in.plan_required && (sp.enabled & kReasonPlanStale), in.plan_t, sp.plan_timeout);
+  consider((sp.enabled & kReasonCentralLost) != 0, in.central_t, sp.central_timeout);
+  consider((sp.enabled & kReasonPoseStale) != 0, in.pose_t, sp.pose_timeout);
+  consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_timeout);
+  return next;
 }
 
 std::uint32_t ControlCore::requestReset(double t) {

@@ -77,6 +77,17 @@ class ControlCore {
   const TickOutput& last() const { return out_; }
   const MotorFeedback& motor() const { return link_.feedback(); }
 
+  /// What the supervisor would see in a step at t (for event-driven callers:
+  /// an input that arrives between ticks can ask whether it trips the
+  /// e-stop and step at once). O(1), no allocation, changes nothing.
+  SupervisorInputs supervisorInputs() const { return inputs(); }
+  std::uint32_t pendingReasons(double t) const { return supervisor_.evaluate(t, inputs()); }
+  /// Earliest time after which a source that is fresh now goes stale (plan,
+  /// central heartbeat, pose, motor heartbeat; +inf if none is fresh). A
+  /// caller that wakes just after it sees the timeout at once instead of up
+  /// to one period later.
+  double nextDeadline(double t) const;
+
  private:
   SupervisorInputs inputs() const;
 
