@@ -1,0 +1,16 @@
+# Fleet server integration tests (label integration): the real pecman-central
+# process against an in-test fake world (tests/integration/fleet/fake_world),
+# ROS wire compatibility of what it sends, bad input.
+if(NOT TARGET pecman-central)
+  return()
+endif()
+pecman_add_library(fleet_testing
+  SOURCES fake_world.cpp
+  DEPS pecman::dds pecman::msg pecman::core)
+
+pecman_add_dds_test(fleet_goals_test
+  SOURCES fleet_goals_test.cpp
+  DEPS pecman::fleet_testing pecman::dds_testing
+  TIMEOUT 240)
+target_compile_definitions(fleet_goals_test PRIVATE PECMAN_CENTRAL_EXE="$<TARGET_FILE:pecman-central>")
+add_dependencies(fleet_goals_test pecman-central)

@@ -1,0 +1,61 @@
+// Runs pecman-central as a child process for the fleet integration tests:
+// writes a config into a temporary folder, forks/execs the binary, and on
+// destruction sends SIGTERM and reaps it (so a failing test never leaves it
+// running).
+#pragma once
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+namespace pecman::fleet_testing {
+
+class CentralProcess {
+ public:
+  /// `yaml` is the whole config (it should set dds.domain_id).
+  explicit CentralProcess(const std::string& yaml, const char* log_level = "info") {
+    char dir[] = "/tmp/pecman-fleet-it-XXXXXX";
+    if (mkdtemp(dir) == nullptr) return;
+    dir_ = dir;
+    config_ = dir_ + "/central.yaml";
+    std::ofstream(config_) << yaml;
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl(PECMAN_CENTRAL_EXE, PECMAN_CENTRAL_EXE, "--config", config_.c_str(), "--log-level", log_level,
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~CentralProcess() { stop(); }
+  CentralProcess(const CentralProcess&) = delete;
+  CentralProcess& operator=(const CentralProcess&) = delete;
+
+  bool started() const { return pid_ > 0; }
+  /// SIGTERM + wait; returns the exit status (-1 if not running).
+  int stop() {
+    if (pid_ <= 0) return -1;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    std::remove(config_.c_str());
+    rmdir(dir_.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  /// True while the child has not exited.
+  bool running() const {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    return waitpid(pid_, &status, WNOHANG) == 0;
+  }
+
+ private:
+  std::string dir_, config_;
+  pid_t pid_ = -1;
+};
+
+}  // namespace pecman::fleet_testing

@@ -1,0 +1,102 @@
+// pecman-central with 3 robots on a small world reaches every goal.
+// The real server runs as its own process; an in-test FakeWorld plays the
+// robots (poses, SLAM-style maps revealed as they move, perfect path
+// following). The robots' SLAM frames are rotated and moved against the
+// world (T_i), the walls are unknown at start, and a wall stands between
+// every robot and its goal, so success needs: map ingest through T_i, wall
+// deltas to the planners, plans back in each robot's frame, and repairs.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "shared/core/walls_io.hpp"
+#include "shared/msg/dds/testing/test_domain.hpp"
+#include "tests/integration/fleet/central_process.hpp"
+#include "tests/integration/fleet/fake_world.hpp"
+
+namespace pecman::fleet_testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Case {
+  FakeRobot robot;
+  core::Vec2 goal;
+};
+
+std::string configYaml(std::uint32_t domain, const std::vector<Case>& cases, const char* mode) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "dds: {domain_id: " << domain << "}\n"
+    << "planning: {bounds: [0, 0, 20, 20], mode: " << mode << ", goal_tolerance: 0.5,"
+    << " planner: {iterations: 3000}}\n"
+    << "robot: {radius: 0.4, max_speed: 1.0}\n"
+    << "planning_extra: null\n";
+  std::string s = y.str();
+  s.erase(s.find("planning_extra"));  // (keeps the stream code simple)
+  std::ostringstream r;
+  r.precision(17);
+  r << "robots:\n";
+  for (const Case& c : cases) {
+    r << "  - {name: " << c.robot.name << ", transform: {x: " << c.robot.transform.x << ", y: " << c.robot.transform.y
+      << ", yaw: " << c.robot.transform.yaw << "}, goal: [" << c.goal.x() << ", " << c.goal.y() << "]}\n";
+  }
+  return s + r.str();
+}
+
+void runFleet(const char* mode) {
+  auto truth = core::loadWallsFile(std::string(PECMAN_SOURCE_DIR) + "/tests/integration/fleet/data/fake_world.walls");
+  ASSERT_TRUE(truth.ok()) << truth.error().message;
+  const std::vector<Case> cases = {
+      {{"robot1", core::Pose2{3.0, 3.0, 0.0}, core::Vec2(3, 3)}, core::Vec2(16, 3)},
+      {{"robot2", core::Pose2{17.0, 17.0, M_PI / 2}, core::Vec2(17, 17)}, core::Vec2(3, 16)},
+      {{"robot3", core::Pose2{-4.0, 12.0, -2.5}, core::Vec2(3, 10)}, core::Vec2(17, 10)},
+  };
+  auto domain = dds::testing::testDomainId();
+  ASSERT_TRUE(domain.ok());
+  auto opts = dds::testing::testParticipantOptions();
+  ASSERT_TRUE(opts.ok());
+  auto pp = dds::Participant::create(*opts);
+  ASSERT_TRUE(pp.ok()) << pp.error().message;
+  std::vector<FakeRobot> robots;
+  for (const Case& c : cases) robots.push_back(c.robot);
+  auto world = FakeWorld::create(*pp, *truth, robots, FakeWorldOptions{});
+  ASSERT_TRUE(world.ok()) << world.error().message;
+
+  CentralProcess central(configYaml(*domain, cases, mode));
+  ASSERT_TRUE(central.started());
+  (*world)->start();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<bool> reached(cases.size(), false);
+  std::size_t n_reached = 0;
+  while (n_reached < cases.size() && std::chrono::steady_clock::now() - t0 < 150s) {
+    std::this_thread::sleep_for(200ms);
+    ASSERT_TRUE(central.running()) << "pecman-central exited";
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (!reached[i] && core::dist((*world)->position(i), cases[i].goal) < 0.6) {
+        reached[i] = true;
+        ++n_reached;
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("%s reached its goal after %.1f s\n", cases[i].robot.name.c_str(), s);
+      }
+    }
+  }
+  (*world)->stop();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const core::Vec2 p = (*world)->position(i);
+    EXPECT_TRUE(reached[i]) << cases[i].robot.name << " at (" << p.x() << ", " << p.y() << "), goal ("
+                            << cases[i].goal.x() << ", " << cases[i].goal.y() << "), plans received "
+                            << (*world)->plansReceived(i);
+  }
+  EXPECT_EQ((*world)->wallCrossings(), 0) << "a robot following its plan went through a wall";
+  EXPECT_EQ(central.stop(), 0) << "pecman-central did not exit cleanly";
+}
+
+TEST(FleetGoals, ThreeRobotsReachTheirGoalsShared) { runFleet("shared"); }
+TEST(FleetGoals, ThreeRobotsReachTheirGoalsIndependent) { runFleet("independent"); }
+
+}  // namespace
+}  // namespace pecman::fleet_testing
