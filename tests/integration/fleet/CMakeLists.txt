@@ -14,3 +14,10 @@ pecman_add_dds_test(fleet_goals_test
   TIMEOUT 240)
 target_compile_definitions(fleet_goals_test PRIVATE PECMAN_CENTRAL_EXE="$<TARGET_FILE:pecman-central>")
 add_dependencies(fleet_goals_test pecman-central)
+
+pecman_add_dds_test(fleet_wire_compat_test
+  SOURCES fleet_wire_compat_test.cpp
+  DEPS pecman::fleet_testing pecman::dds_testing
+  TIMEOUT 120)
+target_compile_definitions(fleet_wire_compat_test PRIVATE PECMAN_CENTRAL_EXE="$<TARGET_FILE:pecman-central>")
+add_dependencies(fleet_wire_compat_test pecman-central)
