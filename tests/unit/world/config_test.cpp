@@ -153,7 +153,8 @@ TEST(WorldConfig, LoadFileErrorNamesThePath) {
 }
 
 TEST(WorldConfig, ShippedConfigsParse) {
-  for (const char* f : {"/config/world.yaml", "/config/examples/world-can.yaml", "/config/examples/world-walls.yaml"}) {
+  for (const char* f : {"/config/world.yaml", "/config/examples/world-cmd-vel.yaml", "/config/examples/world-walls.yaml",
+                        "/config/examples/world-map.yaml"}) {
     const auto c = loadWorldConfig(std::string(PECMAN_SOURCE_DIR) + f);
     EXPECT_TRUE(c.ok()) << f << ": " << c.error().message;
   }
