@@ -37,6 +37,7 @@ RobotSnapshot FleetState::poseSnapshot(std::size_t i) const {
   out.vel = s.vel;
   out.goal = s.goal;
   out.goal_version = s.goal_version;
+  out.planned_goal = s.planned_goal;
   out.at_goal = s.at_goal;
   out.coord = s.coord;
   out.coord_valid = s.coord_valid;
@@ -69,10 +70,12 @@ void FleetState::requestGoal(std::size_t i, const core::Vec2& goal) {
   ++slots_[i]->s.goal_version;
 }
 
-void FleetState::setPath(std::size_t i, const std::vector<core::Vec2>& path, bool at_goal) {
+void FleetState::setPath(std::size_t i, const std::vector<core::Vec2>& path, bool at_goal,
+                         std::optional<core::Vec2> planned_goal) {
   std::lock_guard lock(slots_[i]->mu);
   slots_[i]->s.path = path;
   slots_[i]->s.at_goal = at_goal;
+  slots_[i]->s.planned_goal = planned_goal;
 }
 
 void FleetState::setCoord(std::size_t i, const core::CoordCommand& cmd) {

@@ -41,6 +41,7 @@ struct RobotSnapshot {
   std::optional<core::Vec2> goal;      ///< requested goal (shared frame)
   std::uint64_t goal_version = 0;      ///< +1 per goal request
   std::vector<core::Vec2> path;        ///< the planner's path (shared frame), robot first
+  std::optional<core::Vec2> planned_goal;  ///< the goal the planner accepted (a rejected request leaves it)
   bool at_goal = false;
   core::CoordCommand coord;            ///< latest coordination command
   bool coord_valid = false;
@@ -62,7 +63,8 @@ class FleetState {
   /// DDS thread or start-up: a new goal request (bumps goal_version).
   void requestGoal(std::size_t i, const core::Vec2& goal);
   /// Planner thread.
-  void setPath(std::size_t i, const std::vector<core::Vec2>& path, bool at_goal);
+  void setPath(std::size_t i, const std::vector<core::Vec2>& path, bool at_goal,
+               std::optional<core::Vec2> planned_goal);
   /// Coordinator thread.
   void setCoord(std::size_t i, const core::CoordCommand& cmd);
 

@@ -30,6 +30,9 @@ class LogThrottle {
   std::uint64_t suppressed_ = 0;
 };
 
+/// The received topics of one robot (index into RobotIo::throttle).
+enum RxTopic : std::size_t { kRxPose = 0, kRxMap = 1, kRxObstacles = 2, kRxGoal = 3 };
+
 struct FleetServer::RobotIo {
   std::string name;
   std::string frame;  // "<robot>/map"
@@ -39,7 +42,7 @@ struct FleetServer::RobotIo {
   std::optional<dds::Reader<msg::idl::PoseStamped>> goal;
   std::optional<dds::Writer<msg::idl::Path>> plan;
   std::optional<dds::Writer<msg::idl::CoordCommand>> coord;
-  LogThrottle throttle;  // dds-rx thread only
+  LogThrottle throttle[4];  // dds-rx thread only; per topic (RxTopic)
 };
 
 struct FleetServer::Planning {

@@ -103,7 +103,7 @@ void FleetServer::planRobot(Planning& p, double t) {
   const CycleReport rep = p.planner->cycle(in);
   if (!rep.planned) return;
   const bool at_goal = p.planner->atGoal(self.pose.position());
-  state_.setPath(i, p.planner->path(), at_goal);
+  state_.setPath(i, p.planner->path(), at_goal, p.planner->goal());
   publishPlan(p, rep.path_changed, t);
   if (config_.rates.markers_hz > 0.0 && t - p.last_markers >= 1.0 / config_.rates.markers_hz) {
     p.last_markers = t;
@@ -196,10 +196,10 @@ void FleetServer::coordStep(CoordLoop& loop, double t) {
     a.id = static_cast<int>(i);
     a.pos = s.pose.position();
     a.vel = s.vel;
-    a.goal = s.goal.value_or(a.pos);
+    a.goal = s.planned_goal.value_or(a.pos);
     a.radius = config_.robot_radius;
     a.max_speed = config_.robot_max_speed;
-    a.active = s.goal.has_value() && !s.at_goal;
+    a.active = s.planned_goal.has_value() && !s.at_goal;
     a.dist_to_goal = std::nan("");
     a.path = loop.paths[i];
     a.criticality = config_.robots[i].criticality;

@@ -1,6 +1,6 @@
 // dds-rx thread: WaitSet callbacks. Every sample is validated by the msg
 // conversions (NaN, sizes, limits) and its frame checked; a bad sample is
-// logged (rate-limited per robot) and dropped, and nothing else changes.
+// logged (poses and obstacles rate-limited per robot and topic) and dropped, and nothing else changes.
 #include "central/fleet/server_internal.hpp"
 #include "shared/msg/convert_fleet.hpp"
 #include "shared/msg/convert_nav.hpp"
@@ -9,7 +9,14 @@ namespace pecman::fleet {
 
 void FleetServer::reject(std::size_t i, const char* topic, const std::string& why) {
   counters_.rejected.fetch_add(1, std::memory_order_relaxed);
-  io_[i]->throttle.warn(now(), "/" + io_[i]->name + "/" + topic + ": sample rejected: " + why);
+  const std::string t(topic);
+  const std::string text = "/" + io_[i]->name + "/" + t + ": sample rejected: " + why;
+  if (t == "goal_pose" || t == "map") {
+    log::error(text);  // a user's request, or a rare (~1 Hz) map: always said
+    return;
+  }
+  const std::size_t k = t == "tracked_pose" ? kRxPose : kRxObstacles;  // 20 Hz streams: throttled
+  io_[i]->throttle[k].warn(now(), text);
 }
 
 void FleetServer::onPose(std::size_t i) {

@@ -21,3 +21,8 @@ pecman_add_dds_test(fleet_wire_compat_test
   TIMEOUT 120)
 target_compile_definitions(fleet_wire_compat_test PRIVATE PECMAN_CENTRAL_EXE="$<TARGET_FILE:pecman-central>")
 add_dependencies(fleet_wire_compat_test pecman-central)
+
+pecman_add_dds_test(fleet_bad_input_test
+  SOURCES fleet_bad_input_test.cpp
+  DEPS pecman::fleet pecman::mapping_testing pecman::dds_testing
+  TIMEOUT 120)
