@@ -1,0 +1,98 @@
+// Probe: the loop and I/O of pecman-onboard-probe (internal to probe.cpp).
+// One thread: poll() on the bus fd with a 10 ms publishing tick; every
+// received frame is time-stamped on arrival (CLOCK_MONOTONIC) so measured
+// latencies do not include the tick.
+#pragma once
+
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "onboard/app/probe/probe.hpp"
+#include "onboard/app/probe/probe_world.hpp"
+#include "onboard/drivers/can/can_bus.hpp"
+#include "shared/msg/dds/endpoint.hpp"
+
+namespace pecman::onboard::probe {
+
+struct EstopObs {
+  bool valid = false;
+  bool active = false;
+  std::uint32_t reasons = 0;
+  std::string text;
+  double t = -1.0;
+};
+
+class Probe {
+ public:
+  Probe(const ProbeOptions& o, ProbeReport& r);
+  ~Probe();
+  core::Result<void> init();
+
+  double now() const;
+  /// Runs the loop until pred() holds (true) or timeout_s passed (false).
+  bool runUntil(const std::function<bool()>& pred, double timeout_s);
+  void runFor(double s) { (void)runUntil([] { return false; }, s); }
+  /// Armed (estop_state inactive) and forward commands for at least `hold`.
+  bool moving(double hold = 0.5) const;
+
+  void publishEstop(bool active);
+  void publishMap();
+  void setStraightPlan(double length);
+  void setArcPlan(double radius, double angle);
+
+  /// Index of the first zero-velocity host frame at index >= mark
+  /// (commands.size() if none yet).
+  std::size_t firstZeroSince(std::size_t mark) const;
+  /// Velocity frames with a non-zero value at index >= from.
+  std::size_t nonZeroSince(std::size_t from) const;
+  std::size_t mark() const { return commands.size(); }
+
+  void fail(const std::string& what);
+  void note(const std::string& what);
+  void metric(const std::string& name, double v);
+
+  const ProbeOptions& opt;
+  const app::OnboardConfig& cfg;
+  ProbeReport& report;
+  ProbeWorld world;
+  // What the probe publishes (scenarios switch these).
+  bool send_pose = true, send_hb = true, send_plan = true, send_scan = false;
+  std::vector<core::Vec2> plan;
+  Room room;
+  core::WallMap room_walls;
+  std::vector<core::Circle> discs;
+  // What it saw.
+  EstopObs estop;
+  std::vector<HostCommand> commands;
+  double forward_since = -1.0;
+  double last_hb_sent = -1.0, last_plan_sent = -1.0, last_pose_sent = -1.0;
+  std::vector<core::TrackedObstacle> obstacles;
+  double obstacles_t = -1.0;
+  std::uint64_t robot_heartbeats = 0;
+
+ private:
+  void onFrames(double t);
+  void periodic(double t);
+  void readDds(double t);
+
+  std::unique_ptr<can_driver::CanBus> bus_;
+  std::optional<dds::Participant> pp_;
+  std::optional<dds::Writer<msg::idl::Path>> w_plan_;
+  std::optional<dds::Writer<msg::idl::PoseStamped>> w_pose_;
+  std::optional<dds::Writer<msg::idl::Heartbeat>> w_hb_;
+  std::optional<dds::Writer<msg::idl::Bool>> w_estop_;
+  std::optional<dds::Writer<msg::idl::LaserScan>> w_scan_;
+  std::optional<dds::Writer<msg::idl::OccupancyGrid>> w_map_;
+  std::optional<dds::Reader<msg::idl::EstopState>> r_estop_;
+  std::optional<dds::Reader<msg::idl::ObstacleArray>> r_obstacles_;
+  std::optional<dds::Reader<msg::idl::Heartbeat>> r_hb_;
+  double next_pose_ = 0.0, next_hb_ = 0.0, next_plan_ = 0.0, next_scan_ = 0.0;
+  std::uint64_t hb_seq_ = 0;
+  std::FILE* log_ = nullptr;
+};
+
+}  // namespace pecman::onboard::probe
