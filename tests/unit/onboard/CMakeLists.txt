@@ -10,3 +10,10 @@ pecman_add_test(can_driver_test
 pecman_add_test(motor_sim_test
   SOURCES motor_sim_test.cpp onboard_sil_test.cpp
   DEPS pecman::motor_sim pecman::onboard_core)
+# pecman-onboard glue (onboard/app): config/CLI, grid walls, conversions,
+# mailbox, the control loop against an in-memory bus.
+pecman_add_test(onboard_app_test
+  SOURCES app_config_test.cpp app_grid_walls_test.cpp app_convert_test.cpp
+          app_control_loop_test.cpp
+          ${PROJECT_SOURCE_DIR}/tests/unit/perception/alloc_counter.cpp
+  DEPS pecman::onboard_app Threads::Threads)

@@ -1,0 +1,285 @@
+// ControlLoop (the control thread body) against an in-memory CAN bus:
+// periodic commands, event-driven e-stops (external, timeout deadline),
+// the reset rules, bus-down, shutdown, and no allocation while running.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include "onboard/app/control_loop.hpp"
+#include "tests/unit/perception/alloc_counter.hpp"
+
+namespace pecman::onboard::app {
+namespace {
+
+namespace native = can::native;
+using can_driver::monotonicSeconds;
+
+// Records sent frames into a preallocated array (no allocation in send()).
+class FakeBus final : public can_driver::CanBus {
+ public:
+  struct Sent {
+    double t;
+    can::CanFrame f;
+  };
+  FakeBus() : fd_(::eventfd(0, EFD_NONBLOCK)) {}
+  ~FakeBus() override { ::close(fd_); }
+  can_driver::SendStatus send(const can::CanFrame& f) override {
+    if (down.load()) {
+      health_down_ = true;
+      return can_driver::SendStatus::kBusDown;
+    }
+    health_down_ = false;
+    const std::size_t i = n_.load(std::memory_order_relaxed);
+    if (i < sent_.size()) {
+      sent_[i] = Sent{monotonicSeconds(), f};
+      n_.store(i + 1, std::memory_order_release);
+    }
+    return can_driver::SendStatus::kOk;
+  }
+  can_driver::RecvStatus receive(can::CanFrame&) override { return can_driver::RecvStatus::kEmpty; }
+  int fd() const override { return fd_; }
+  can_driver::BusHealth health() const override {
+    can_driver::BusHealth h;
+    h.down = health_down_.load();
+    return h;
+  }
+  const std::string& spec() const override { return spec_; }
+  std::size_t count() const { return n_.load(std::memory_order_acquire); }
+  const Sent& at(std::size_t i) const { return sent_[i]; }
+  std::atomic<bool> down{false};
+
+ private:
+  int fd_;
+  std::string spec_ = "fake:";
+  std::array<Sent, 1 << 16> sent_{};
+  std::atomic<std::size_t> n_{0};
+  std::atomic<bool> health_down_{false};
+};
+
+class ControlLoopTest : public ::testing::Test {
+ protected:
+  ControlLoopTest() : cfg_(makeConfig()), ch_(cfg_), loop_(cfg_, ch_, bus_, std::nullopt, false) {
+    for (int i = 0; i <= 100; ++i) path_.emplace_back(0.2 * i, 0.0);
+  }
+  static OnboardConfig makeConfig() {
+    auto c = parseConfig("threads: {realtime: off}\n", "test");
+    EXPECT_TRUE(c.ok());
+    return *c;
+  }
+  ~ControlLoopTest() override {
+    loop_.stop();
+    if (thread_.joinable()) thread_.join();
+  }
+  void start() {
+    thread_ = std::thread([this] { ok_ = loop_.run().ok(); });
+  }
+  // Feeds every source once (as the DDS and CAN threads would). Allocation-free.
+  void feed(bool heartbeat = true) {
+    const double t = monotonicSeconds();
+    PlanSlot& p = ch_.plan.back();
+    p.t = t;
+    p.points.assign(path_.begin(), path_.end());
+    ch_.plan.publish();
+    ch_.pose.back() = PoseSlot{t, core::Pose2{}};
+    ch_.pose.publish();
+    if (heartbeat) ch_.central_t.store(t);
+    can_driver::TimedFrame tf{t, native::encode(native::Heartbeat{1, native::NodeState::kRunning, native::FaultCode::kNone, 0, 0})};
+    (void)ch_.can_rx.tryPush(tf);
+  }
+  // Runs feed() every 20 ms for `s` seconds (heartbeat optional).
+  void feedFor(double s, bool heartbeat = true) {
+    const double end = monotonicSeconds() + s;
+    while (monotonicSeconds() < end) {
+      feed(heartbeat);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  StatusSnapshot status() {
+    (void)ch_.status.refresh();
+    return ch_.status.front();
+  }
+  // Index of the first EStop(assert) frame at or after `from`.
+  std::size_t firstEStop(std::size_t from) const {
+    for (std::size_t i = from; i < bus_.count(); ++i) {
+      const auto e = native::decodeEStop(bus_.at(i).f);
+      if (e && e->active) return i;
+    }
+    return bus_.count();
+  }
+  std::size_t forwardCommands(std::size_t from) const {
+    std::size_t n = 0;
+    for (std::size_t i = from; i < bus_.count(); ++i) {
+      const auto w = native::decodeWheelCommand(bus_.at(i).f);
+      if (w && w->mode == 1 && w->left > 0.1 && w->right > 0.1) ++n;
+    }
+    return n;
+  }
+
+  OnboardConfig cfg_;
+  Channels ch_;
+  FakeBus bus_;
+  ControlLoop loop_;
+  std::vector<core::Vec2> path_;
+  std::thread thread_;
+  std::atomic<bool> ok_{false};
+};
+
+TEST_F(ControlLoopTest, DrivesAtTheConfiguredRate) {
+  start();
+  feedFor(1.0);
+  const StatusSnapshot s = status();
+  EXPECT_FALSE(s.estop.active) << s.estop.text.data();
+  EXPECT_GT(forwardCommands(0), 10u);
+  loop_.stop();
+  thread_.join();
+  EXPECT_TRUE(ok_);
+  const LoopStats& st = loop_.stats();
+  EXPECT_GE(st.ticks, 35u);  // 50 Hz for 1 s (loose: shared CI cores)
+  EXPECT_LE(st.ticks, 55u);
+  std::printf("ticks %llu lateness %s\n", static_cast<unsigned long long>(st.ticks), st.lateness.summary().c_str());
+}
+
+TEST_F(ControlLoopTest, ExternalEStopStepsAtOnceAndStaysLatched) {
+  start();
+  feedFor(0.6);
+  ASSERT_GT(forwardCommands(0), 0u);
+  const std::size_t mark = bus_.count();
+  const double t0 = monotonicSeconds();
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{t0, true}));
+  ch_.wake.notify();
+  feedFor(0.5);
+  const std::size_t e = firstEStop(mark);
+  ASSERT_LT(e, bus_.count()) << "no EStop frame after /estop true";
+  EXPECT_EQ(forwardCommands(e), 0u) << "velocity commanded after the e-stop";
+  const StatusSnapshot s = status();
+  EXPECT_TRUE(s.estop.latched);
+  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
+  EXPECT_GE(loop_.stats().event_steps, 1u);  // not waiting for the next tick
+  std::printf("external -> EStop frame %.3f ms\n", (bus_.at(e).t - t0) * 1e3);
+}
+
+TEST_F(ControlLoopTest, TrueThenFalseInOneDrainStillLatches) {
+  start();
+  feedFor(0.6);
+  const double t = monotonicSeconds();
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{t, true}));
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{t, false}));
+  ch_.wake.notify();
+  feedFor(0.1);
+  const StatusSnapshot s = status();
+  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
+  EXPECT_GE(s.reset_requests, 1u);
+}
+
+TEST_F(ControlLoopTest, CentralTimeoutTripsAtItsDeadlineNeverBefore) {
+  start();
+  feedFor(0.6);
+  const double last_hb = ch_.central_t.load();
+  const std::size_t mark = bus_.count();
+  feedFor(0.5, /*heartbeat=*/false);
+  const std::size_t e = firstEStop(mark);
+  ASSERT_LT(e, bus_.count());
+  const double due = last_hb + cfg_.control.supervisor.central_timeout;
+  EXPECT_GE(bus_.at(e).t, due) << "e-stop before the timeout expired";
+  const StatusSnapshot s = status();
+  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonCentralLost));
+  std::printf("central timeout -> EStop frame %.3f ms after the deadline\n", (bus_.at(e).t - due) * 1e3);
+  // Heartbeats back: still latched, no velocity.
+  const std::size_t after = bus_.count();
+  feedFor(0.6);
+  EXPECT_EQ(forwardCommands(after), 0u);
+  EXPECT_TRUE(status().estop.latched);
+}
+
+TEST_F(ControlLoopTest, ResetActsOnlyAfterSourcesClearForTheClearTime) {
+  start();
+  feedFor(0.6);
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));
+  ch_.wake.notify();
+  feedFor(0.3);
+  ASSERT_TRUE(status().estop.latched);
+  // Reset while the heartbeat is missing: pending, then expired.
+  ch_.reset_requests.fetch_add(1);
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), false}));
+  feedFor(cfg_.reset_window + 0.3, /*heartbeat=*/false);
+  StatusSnapshot s = status();
+  EXPECT_TRUE(s.estop.latched);
+  EXPECT_EQ(s.reset, ResetResult::kExpired);
+  EXPECT_NE(s.reset_blocking & kReasonCentralLost, 0u);
+  // Healthy again, then a reset: it acts after reset_clear_time.
+  feedFor(0.3);
+  const std::size_t mark = bus_.count();
+  ch_.reset_requests.fetch_add(1);
+  feedFor(cfg_.reset_clear_time + 0.5);
+  s = status();
+  EXPECT_FALSE(s.estop.active) << s.estop.text.data();
+  EXPECT_EQ(s.reset, ResetResult::kDone);
+  EXPECT_GT(forwardCommands(mark), 0u);
+  // The release frame went out before driving resumed.
+  bool release = false;
+  for (std::size_t i = mark; i < bus_.count() && !release; ++i) {
+    const auto e = native::decodeEStop(bus_.at(i).f);
+    release = e && !e->active;
+  }
+  EXPECT_TRUE(release);
+}
+
+TEST_F(ControlLoopTest, BusDownLatchesAndFirstFramesAfterAreZero) {
+  start();
+  feedFor(0.6);
+  bus_.down = true;
+  feedFor(0.3);
+  bus_.down = false;
+  const std::size_t mark = bus_.count();
+  feedFor(0.3);
+  ASSERT_GT(bus_.count(), mark);
+  const auto first = native::decodeEStop(bus_.at(mark).f);
+  ASSERT_TRUE(first.has_value()) << "first frame after the bus came back is not EStop";
+  EXPECT_TRUE(first->active);
+  EXPECT_NE(first->reasons & kReasonBusDown, 0u);
+  EXPECT_EQ(forwardCommands(mark), 0u);
+}
+
+TEST_F(ControlLoopTest, StopSendsZeroVelocityOnTheWayOut) {
+  start();
+  feedFor(0.6);
+  loop_.stop();
+  thread_.join();
+  ASSERT_GT(bus_.count(), 0u);
+  const std::size_t last = bus_.count() - 1;
+  const auto w = native::decodeWheelCommand(bus_.at(last).f);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->mode, 0);
+  EXPECT_EQ(w->left, 0.0);
+  EXPECT_LT(firstEStop(last - 1), bus_.count());
+}
+
+TEST_F(ControlLoopTest, RunningLoopDoesNotAllocate) {
+  start();
+  feedFor(0.6);  // warm up: armed, driving
+  testing_alloc::reset();
+  testing_alloc::start();
+  const double end = monotonicSeconds() + 0.5;
+  while (monotonicSeconds() < end) {  // feed() is allocation-free; so must the loop be
+    feed();
+    ::usleep(20000);
+  }
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));  // e-stop path too
+  ch_.wake.notify();
+  ::usleep(100000);
+  testing_alloc::stop();
+  EXPECT_EQ(testing_alloc::count(), 0);
+  EXPECT_TRUE(status().estop.latched);
+}
+
+}  // namespace
+}  // namespace pecman::onboard::app
