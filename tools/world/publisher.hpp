@@ -89,8 +89,6 @@ class Publisher {
   void run();
   /// Valid after run() returned.
   const std::vector<RobotCounters>& counters() const { return counters_; }
-  /// The writers (for tests and the probe: endpoint status).
-  const dds::Writer<msg::idl::PoseStamped>& poseWriter(std::size_t i) const { return robots_[i].pose; }
 
  private:
   struct RobotWriters {

@@ -125,7 +125,12 @@ int Node::run() {
       } else if (tag < robots_.size()) {
         RobotRt& r = *robots_[tag];
         can::CanFrame f;
-        while (r.bus->receive(f) == can_driver::RecvStatus::kFrame) r.odo->onFrame(f);
+        can_driver::RecvStatus st;
+        while ((st = r.bus->receive(f)) == can_driver::RecvStatus::kFrame) r.odo->onFrame(f);
+        if (st != can_driver::RecvStatus::kEmpty && r.bus_errors++ == 0) {
+          std::fprintf(stderr, "pecman-world: %s: %s: receive: %s (errno %d)\n", r.p.name.c_str(), r.bus->spec().c_str(),
+                       can_driver::toString(st), r.bus->health().last_errno);
+        }
       }
     }
   }
@@ -180,6 +185,7 @@ nlohmann::json Node::summary(double wall_s, double cpu_s, const char* why) {
       rj["encoder_frames"] = r.odo->framesUsed();
       rj["other_frames"] = r.odo->framesIgnored();
       rj["encoder_resets"] = r.odo->resets();
+      rj["bus_errors"] = r.bus_errors;
     } else {
       rj["cmd_vel_received"] = inbox_.received(i);
       rj["cmd_vel_rejected"] = inbox_.rejected(i);

@@ -99,7 +99,7 @@ struct RobotRt {
   core::Rng noise;
   std::vector<core::Circle> bodies;
   double next_scan = 0.0, next_map = 0.0;
-  std::uint64_t scans = 0, maps = 0;
+  std::uint64_t scans = 0, maps = 0, bus_errors = 0;
 };
 
 // Advances `next` past `t` by whole periods (no burst after a stall).
