@@ -30,6 +30,9 @@ if(PECMAN_BUILD_BENCH AND PECMAN_BUILD_TOOLS)
     target_link_libraries(pecman-bench-fleet PRIVATE pecman::fleet_core pecman::sim pecman::mapping_testing
                           benchmark::benchmark pecman::warnings)
     target_compile_definitions(pecman-bench-fleet PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    # moodycamel's header trips GCC's flow-based null-dereference warning when inlined.
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/tools/bench/fleet_bench.cpp
+                                PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
   else()
     message(STATUS "pecman-bench-fleet: Google Benchmark or libconcurrentqueue-dev missing, not built")
   endif()

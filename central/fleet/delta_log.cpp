@@ -30,7 +30,7 @@ core::Result<std::uint64_t> DeltaLog::append(int source, std::vector<core::Segme
     tail_->next.store(b, std::memory_order_release);
     tail_ = b;
   }
-  WallDelta& e = tail_->entries[off];
+  WallDelta& e = tail_->entries[off].delta;
   e.source = source;
   e.seq = i;
   e.walls = std::move(walls);
@@ -40,7 +40,10 @@ core::Result<std::uint64_t> DeltaLog::append(int source, std::vector<core::Segme
 }
 
 const WallDelta* DeltaLog::Cursor::next() {
-  if (index_ >= log_->published_.load(std::memory_order_acquire)) return nullptr;
+  if (index_ >= limit_) {
+    limit_ = log_->published_.load(std::memory_order_acquire);
+    if (index_ >= limit_) return nullptr;
+  }
   const auto* block = static_cast<const DeltaLog::Block*>(block_);
   const std::size_t off = static_cast<std::size_t>(index_ % kBlockSize);
   if (off == 0 && index_ != 0) {
@@ -48,7 +51,7 @@ const WallDelta* DeltaLog::Cursor::next() {
     block_ = block;
   }
   ++index_;
-  return &block->entries[off];
+  return &block->entries[off].delta;
 }
 
 }  // namespace pecman::fleet

@@ -11,6 +11,10 @@
 //     the writer did before that store (the entry, the block link) is
 //     visible. Entries are never written again after publication, so readers
 //     need no lock, never block the writer and never block each other.
+//   - a cursor caches the last published_ it saw and reloads it only when it
+//     has read up to it (as SPSCQueue caches the opposite index), and each
+//     entry has its own 64-byte line: a reader that is catching up does not
+//     pull the writer's cache lines away entry by entry.
 // Overflow policy: none is needed for correctness: a reader that falls
 // behind only has more to read, and never loses a delta (no wrap, no resync
 // path to get wrong). Memory is bounded by what the fleet can discover: each
@@ -76,14 +80,18 @@ class DeltaLog {
     const DeltaLog* log_;
     const void* block_;  // the block holding entry index_ (or its predecessor at a boundary)
     std::uint64_t index_ = 0;
+    std::uint64_t limit_ = 0;  // published_ as last seen
   };
 
   /// A cursor at the start of the log (it reads every entry ever appended).
   Cursor cursor() const { return Cursor(this, head_); }
 
  private:
+  struct alignas(64) Slot {
+    WallDelta delta;
+  };
   struct Block {
-    std::array<WallDelta, kBlockSize> entries;
+    std::array<Slot, kBlockSize> entries;
     std::atomic<Block*> next{nullptr};
   };
   friend class Cursor;
