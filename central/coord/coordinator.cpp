@@ -85,17 +85,7 @@ Coordinator::Motion Coordinator::kingMotion(const AgentState& king, double dt) c
   m.from = king.pos;
   m.to = king.pos;
   if (king.path.size() < 2) return m;
-  double left = king.max_speed * dt;
-  Vec2 to = king.path.back();
-  for (std::size_t i = 0; i + 1 < king.path.size(); ++i) {
-    const double len = core::dist(king.path[i], king.path[i + 1]);
-    if (left <= len) {
-      to = len > 0.0 ? Vec2(king.path[i] + (king.path[i + 1] - king.path[i]) * (left / len))
-                     : king.path[i];
-      break;
-    }
-    left -= len;
-  }
+  const Vec2 to = detail::alongPath(king.path, king.max_speed * dt, king.pos);
   Vec2 dir = unitOrZero(detail::carrot(king.path, king.pos, params_.lookahead) - king.pos);
   if (dir.isZero()) dir = unitOrZero(to - king.pos);
   if (dir.isZero()) return m;
@@ -168,6 +158,8 @@ core::Result<StepReport> Coordinator::step(const Input& in, std::span<core::Coor
   resolvePushes(in, k, m, out, rep);
   planFlees(in, k, out, rep);
   inheritFlees(in, k, out, rep);
+  king_next_ = out[k].mode == core::CoordMode::kKing ? m.to : king.pos;
+  guardMotions(in, out, rep);
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i].mode != core::CoordMode::kFlee) flee_dir_[i] = Vec2(0.0, 0.0);
   }

@@ -18,9 +18,12 @@
 //                   inside the tube around the King's path ahead flees: to
 //                   its side of the path, the other side, or the first
 //                   direction (most away from the King first) whose probe is
-//                   free of walls (kFlee). Once clear of the tube it holds
-//                   (kHold). An agent in the way of a fleeing agent is made
-//                   to flee the same way (inheritance).
+//                   free of walls (kFlee), preferring probes free of other
+//                   agents. Once clear of the tube it holds (kHold). An agent
+//                   in the way of a fleeing agent is made to flee the same
+//                   way (inheritance). Last, a guard: a fleeing agent whose
+//                   predicted next position would overlap (and close in on)
+//                   another agent's holds instead.
 //   Far from it     kFollow: its own path, other robots as dynamic obstacles
 //                   (the planner's job).
 // The layer changes positions/targets only; it never touches a planning
@@ -91,6 +94,10 @@ class Coordinator {
   void planFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
   bool fleeDirection(const Input& in, int king, int i, Vec2& dir) const;
   void inheritFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
+  /// Where agent i will be after this step under command c (a prediction:
+  /// King and followers move max_speed * dt along their paths).
+  Vec2 nextPosition(const Input& in, int i, const core::CoordCommand& c) const;
+  void guardMotions(const Input& in, std::span<core::CoordCommand> out, StepReport& rep);
 
   Params params_;
   core::Rng rng_;
@@ -105,6 +112,8 @@ class Coordinator {
   std::vector<int> ties_;
   std::vector<int> blockers_;
   std::vector<char> pushed_;     // per agent: displaced by a push this step
+  std::vector<Vec2> next_;       // predicted positions after this step
+  Vec2 king_next_{0.0, 0.0};     // the King's predicted position (its own if it waits)
 };
 
 }  // namespace pecman::coord

@@ -58,20 +58,16 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
   if (away.isZero()) away = t.isZero() ? Vec2(1.0, 0.0) : perpLeft(t);
   const bool ahead = s > 1e-9 && !t.isZero();
   const Vec2 ref = ahead ? t : away;  // the retreat direction
-  auto usable = [&](const Vec2& u) {
-    const Vec2 to = a.pos + u * params_.flee_step;
-    return !u.isZero() && u.dot(away) > -0.5 && moveClear(in.walls, a.pos, to, a.radius) &&
-           !hitsParked(in, i, core::Segment{a.pos, to}, a.radius);
-  };
+
+  // Candidates in order of preference: left or right of the King's path (its
+  // own side first; the side it chose last step while that stays usable),
+  // then every direction, the most "away" first.
+  std::array<Vec2, kFan + 3> cands;
+  std::size_t n_cands = 0;
   if (!t.isZero()) {
-    // Left or right of the King's path: its own side first (hysteresis: the
-    // side it chose last step while that stays usable).
     const Vec2 n = perpLeft(t);
     const Vec2& prev = flee_dir_[i];
-    if (std::abs(prev.dot(n)) > 0.9 && usable(prev)) {
-      dir = prev;
-      return true;
-    }
+    if (std::abs(prev.dot(n)) > 0.9) cands[n_cands++] = prev;
     const double c = core::cross(t, a.pos - q);
     double side = c >= 0.0 ? 1.0 : -1.0;
     if (std::abs(c) < 1e-6 && in.walls != nullptr) {
@@ -79,14 +75,9 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
       const double r = in.walls->nearestWallDistance(a.pos - n * params_.flee_step, 10.0);
       side = l >= r ? 1.0 : -1.0;
     }
-    for (const Vec2& u : {Vec2(side * n), Vec2(-side * n)}) {
-      if (usable(u)) {
-        dir = u;
-        return true;
-      }
-    }
+    cands[n_cands++] = side * n;
+    cands[n_cands++] = -side * n;
   }
-  // The first direction that is not a wall, the most "away" first.
   std::array<Vec2, kFan> fan;
   for (int k = 0; k < kFan; ++k) {
     const double ang = 2.0 * std::numbers::pi * k / kFan;
@@ -94,10 +85,31 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
   }
   std::stable_sort(fan.begin(), fan.end(),
                    [&](const Vec2& x, const Vec2& y) { return x.dot(ref) > y.dot(ref); });
-  for (const Vec2& u : fan) {
-    if (usable(u)) {
-      dir = u;
-      return true;
+  for (const Vec2& u : fan) cands[n_cands++] = u;
+
+  // A direction is usable if its probe is free of walls and parked agents
+  // and does not head back towards the King. First pass: also free of the
+  // other agents; second pass: agents in the way are made to flee too
+  // (inheritFlees) or stop the flee (guardMotions).
+  auto usable = [&](const Vec2& u, bool agents_too) {
+    const Vec2 to = a.pos + u * params_.flee_step;
+    const core::Segment probe{a.pos, to};
+    if (u.isZero() || u.dot(away) <= -0.5) return false;
+    if (!moveClear(in.walls, a.pos, to, a.radius) || hitsParked(in, i, probe, a.radius)) return false;
+    if (!agents_too) return true;
+    for (std::size_t j = 0; j < in.agents.size(); ++j) {
+      const AgentState& b = in.agents[j];
+      if (static_cast<int>(j) == i || static_cast<int>(j) == king || !b.active) continue;
+      if (core::pointSegmentDistance(b.pos, probe) < a.radius + b.radius) return false;
+    }
+    return true;
+  };
+  for (const bool agents_too : {true, false}) {
+    for (std::size_t k = 0; k < n_cands; ++k) {
+      if (usable(cands[k], agents_too)) {
+        dir = cands[k];
+        return true;
+      }
     }
   }
   return false;
@@ -137,6 +149,63 @@ void Coordinator::inheritFlees(const Input& in, int king, std::span<core::CoordC
         ++rep.fleeing;
         ++rep.inherited;
         changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace pecman::coord
+
+namespace pecman::coord {
+
+Vec2 Coordinator::nextPosition(const Input& in, int i, const core::CoordCommand& c) const {
+  const AgentState& a = in.agents[i];
+  if (!a.active) return a.pos;
+  switch (c.mode) {
+    case core::CoordMode::kKing: return king_next_;
+    case core::CoordMode::kPushed: return c.target;
+    case core::CoordMode::kHold: return a.pos;
+    case core::CoordMode::kFollow:  // the follower moves along its path (if any)
+      return detail::alongPath(a.path, a.max_speed * in.dt, a.pos);
+    case core::CoordMode::kFlee: {
+      const Vec2 d = c.target - a.pos;
+      const double step = a.max_speed * in.dt;
+      return d.norm() <= step ? c.target : Vec2(a.pos + unitOrZero(d) * step);
+    }
+  }
+  return a.pos;
+}
+
+void Coordinator::guardMotions(const Input& in, std::span<core::CoordCommand> out,
+                               StepReport& rep) {
+  const std::size_t n = in.agents.size();
+  next_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) next_[i] = nextPosition(in, static_cast<int>(i), out[i]);
+  // A fleeing (or, with guard_followers, following) agent whose next
+  // position would overlap another agent's and close in on it holds instead;
+  // repeat until nothing changes.
+  for (std::size_t round = 0; round < n; ++round) {
+    bool changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool flee = out[i].mode == core::CoordMode::kFlee;
+      const bool follow = out[i].mode == core::CoordMode::kFollow && params_.guard_followers;
+      if (!in.agents[i].active || (!flee && !follow)) continue;
+      const AgentState& a = in.agents[i];
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const AgentState& b = in.agents[j];
+        const double req = a.radius + b.radius;
+        const double now = core::dist(a.pos, b.pos);
+        const double next = core::dist(next_[i], next_[j]);
+        if (next >= req || next >= now) continue;
+        out[i] = core::CoordCommand{core::CoordMode::kHold, a.pos, 0.0, out[i].king};
+        next_[i] = a.pos;
+        if (flee) --rep.fleeing;
+        ++rep.holding;
+        ++rep.guarded;
+        changed = true;
+        break;
       }
     }
     if (!changed) break;

@@ -50,6 +50,19 @@ Vec2 carrot(std::span<const Vec2> path, const Vec2& pos, double lookahead) {
   return path.back();
 }
 
+Vec2 alongPath(std::span<const Vec2> path, double distance, const Vec2& fallback) {
+  if (path.size() < 2) return fallback;
+  double left = distance;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double len = core::dist(path[i], path[i + 1]);
+    if (left <= len) {
+      return len > 0.0 ? Vec2(path[i] + (path[i + 1] - path[i]) * (left / len)) : path[i];
+    }
+    left -= len;
+  }
+  return path.back();
+}
+
 bool moveClear(const core::WallMap* walls, const Vec2& a, const Vec2& b, double r) {
   if (walls == nullptr) return true;
   if (!walls->bounds().contains(b, 1e-9)) return false;

@@ -30,6 +30,10 @@ double polylineClosest(std::span<const Vec2> line, const Vec2& p, Vec2* closest,
 /// `pos` (the pure-pursuit carrot); `pos` itself for an empty path.
 Vec2 carrot(std::span<const Vec2> path, const Vec2& pos, double lookahead);
 
+/// The point `distance` metres along `path` from its first point (the last
+/// point if the path is shorter; `fallback` if it has fewer than two points).
+Vec2 alongPath(std::span<const Vec2> path, double distance, const Vec2& fallback);
+
 /// True if a disc of radius r can slide from a to b without touching a wall
 /// (walls == nullptr: always). A disc that already is closer than r to a wall
 /// may move as long as it does not get closer than it is.

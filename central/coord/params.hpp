@@ -51,6 +51,10 @@ struct Params {
   /// Rounds of flee inheritance (a fleeing agent makes the agent in its way
   /// flee too).
   int inherit_rounds = 4;
+  /// Also stop a following agent (beyond flee_radius) whose next position
+  /// would overlap another agent's: a last-moment safety stop on top of the
+  /// planner's dynamic-obstacle avoidance.
+  bool guard_followers = true;
   PriorityWeights weights;
   /// Seed of the tie-breaking draw.
   std::uint64_t seed = 1;

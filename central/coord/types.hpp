@@ -54,7 +54,8 @@ struct StepReport {
   int scattered = 0;        ///< first blockers scattered sideways
   int fleeing = 0;          ///< agents fleeing (including inherited flees)
   int inherited = 0;        ///< of those, made to flee by another fleeing agent
-  int holding = 0;          ///< agents holding near the King (out of its way or boxed in)
+  int holding = 0;          ///< agents told to hold (out of the King's way, boxed in, guarded)
+  int guarded = 0;          ///< of those, stopped by the guard (their next step would hit an agent)
   bool king_waits = false;  ///< the King holds this step (its blocker could not be moved)
 };
 

@@ -5,6 +5,11 @@ pecman_add_test(coord_test
 # Sim-side tests (tools/sim/corridor): only when the tools are built.
 if(TARGET pecman_corridor)
   pecman_add_test(corridor_test
-    SOURCES orca_test.cpp corridor_layers_test.cpp
+    SOURCES orca_test.cpp corridor_layers_test.cpp corridor_monitor_test.cpp
     DEPS pecman::corridor)
+  # End to end on the simulator (a few seconds).
+  pecman_add_test(corridor_trial_test
+    SOURCES corridor_trial_test.cpp
+    DEPS pecman::corridor
+    LABELS integration)
 endif()

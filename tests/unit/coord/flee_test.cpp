@@ -87,6 +87,28 @@ TEST(Flee, TheAgentInAFleeingAgentsWayFleesToo) {
   EXPECT_GT(w.out[behind].target.x(), w.agents[behind].pos.x());
 }
 
+TEST(Guard, FollowersAboutToTouchHold) {
+  World w;
+  addKing(w);
+  // Far from the King (> 5 m): two followers head-on, 1.1 m apart.
+  const int a = w.add(Vec2(0, 10.0), Vec2(10, 10.0));
+  const int b = w.add(Vec2(1.1, 10.0), Vec2(-10, 10.0));
+  w.agents[a].vel = Vec2(2.5, 0);
+  w.agents[b].vel = Vec2(-2.5, 0);
+  Coordinator guarded = makeCoordinator();
+  auto r = w.step(guarded);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(w.out[a].mode, CoordMode::kHold);
+  EXPECT_GE(r->guarded, 1);
+  Params p;
+  p.guard_followers = false;
+  Coordinator plain = makeCoordinator(p);
+  r = w.step(plain);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(w.out[a].mode, CoordMode::kFollow);
+  EXPECT_EQ(w.out[b].mode, CoordMode::kFollow);
+}
+
 TEST(Flee, FleeingClearsThePathBeforeTheKingArrives) {
   // Open room: three agents standing on the King's path. Run the loop; the
   // King never touches anyone and reaches its goal.
