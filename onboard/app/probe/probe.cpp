@@ -157,7 +157,12 @@ void odriveStartup(Probe& p) {
     if (s.mode_t >= 0.0 && s.closed_loop_t >= 0.0 && s.closed_loop_t < s.mode_t) {
       p.fail(n + " axis: CLOSED_LOOP_CONTROL requested before the controller mode");
     }
-    if (s.first_vel_t >= 0.0 && s.first_vel_t < s.closed_loop_t) p.fail(n + " axis: non-zero velocity before closed loop");
+    // MotorLink sends the tick's Set_Input_Vel before the (re-)arm frames of
+    // that tick: allow them in the same tick, not an earlier one.
+    const double tick = 1.0 / p.cfg.control.rate_hz;
+    if (s.first_vel_t >= 0.0 && s.first_vel_t < s.closed_loop_t - 0.5 * tick) {
+      p.fail(n + " axis: non-zero velocity in a tick before CLOSED_LOOP_CONTROL was requested");
+    }
     if (s.running_t < 0.0) p.fail(n + " axis: heartbeat never reported CLOSED_LOOP_CONTROL");
     if (s.running_t >= 0.0 && s.closed_loop_t >= 0.0) p.metric(n + "_closed_loop_s", s.running_t - s.closed_loop_t);
   }

@@ -2,6 +2,8 @@
 
 #include <poll.h>
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +46,27 @@ Probe::Probe(const ProbeOptions& o, ProbeReport& r)
     : opt(o), cfg(o.cfg), report(r), world(o.cfg), room_walls(room.walls()) {}
 
 Probe::~Probe() {
+  rx_stop_.store(true);
+  if (rx_thread_.joinable()) rx_thread_.join();
   if (log_) std::fclose(log_);
+}
+
+void Probe::rxLoop() {
+  while (!rx_stop_.load()) {
+    pollfd p{bus_->fd(), POLLIN, 0};
+    if (::poll(&p, 1, 50) <= 0) continue;
+    const double t = now();
+    can::CanFrame f;
+    bool any = false;
+    {
+      std::lock_guard<std::mutex> lock(rx_mutex_);
+      while (bus_->receive(f) == can_driver::RecvStatus::kFrame) {
+        rx_queue_.push_back(Rx{t, f});
+        any = true;
+      }
+    }
+    if (any) rx_cv_.notify_one();
+  }
 }
 
 double Probe::now() const { return can_driver::monotonicSeconds(); }
@@ -75,6 +97,7 @@ core::Result<void> Probe::init() {
     if (!r) return r;
   }
   setStraightPlan(100.0);
+  rx_thread_ = std::thread([this] { rxLoop(); });
   return {};
 }
 
@@ -114,19 +137,26 @@ bool Probe::runUntil(const std::function<bool()>& pred, double timeout_s) {
     const double t = now();
     if (t >= end) return false;
     const double next = std::min({end, next_pose_, next_hb_, next_plan_, next_scan_, t + kTick});
-    pollfd p{bus_->fd(), POLLIN, 0};
-    const int ms = static_cast<int>(std::ceil(std::max(0.0, next - t) * 1e3));
-    if (::poll(&p, 1, ms) > 0) onFrames(now());
+    {
+      std::unique_lock<std::mutex> lock(rx_mutex_);
+      rx_cv_.wait_for(lock, std::chrono::duration<double>(std::max(0.0, next - t)),
+                      [&] { return !rx_queue_.empty(); });
+    }
+    onFrames();
     periodic(now());
     readDds(now());
   }
 }
 
-void Probe::onFrames(double t) {
-  can::CanFrame f;
-  while (true) {
-    const auto st = bus_->receive(f);
-    if (st != can_driver::RecvStatus::kFrame) break;
+void Probe::onFrames() {
+  std::vector<Rx> batch;
+  {
+    std::lock_guard<std::mutex> lock(rx_mutex_);
+    batch.swap(rx_queue_);
+  }
+  for (const Rx& rx : batch) {
+    const double t = rx.t;
+    const can::CanFrame& f = rx.f;
     if (log_) {
       timespec ts;
       ::clock_gettime(CLOCK_REALTIME, &ts);

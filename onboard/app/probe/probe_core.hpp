@@ -1,10 +1,18 @@
 // Probe: the loop and I/O of pecman-onboard-probe (internal to probe.cpp).
-// One thread: poll() on the bus fd with a 10 ms publishing tick; every
-// received frame is time-stamped on arrival (CLOCK_MONOTONIC) so measured
-// latencies do not include the tick.
+// Two threads: a receive thread blocks in poll() on the bus fd, stamps
+// every frame on arrival (CLOCK_MONOTONIC, so measured latencies do not
+// include the publishing tick) and queues it; the scenario thread wakes on
+// queued frames or its 10 ms publishing tick, processes frames, publishes
+// and reads DDS. (A single thread lost frames on the unix bus, whose
+// per-socket queue holds only net.unix.max_dgram_qlen datagrams, while a
+// reliable DDS write blocked.)
 #pragma once
 
+#include <atomic>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -75,7 +83,8 @@ class Probe {
   std::uint64_t robot_heartbeats = 0;
 
  private:
-  void onFrames(double t);
+  void rxLoop();
+  void onFrames();
   void periodic(double t);
   void readDds(double t);
 
@@ -93,6 +102,15 @@ class Probe {
   double next_pose_ = 0.0, next_hb_ = 0.0, next_plan_ = 0.0, next_scan_ = 0.0;
   std::uint64_t hb_seq_ = 0;
   std::FILE* log_ = nullptr;
+  struct Rx {
+    double t;
+    can::CanFrame f;
+  };
+  std::thread rx_thread_;
+  std::atomic<bool> rx_stop_{false};
+  std::mutex rx_mutex_;
+  std::condition_variable rx_cv_;
+  std::vector<Rx> rx_queue_;
 };
 
 }  // namespace pecman::onboard::probe

@@ -1,0 +1,209 @@
+// pecman-onboard end to end on the host: the real binary and
+// pecman-motor-sim on a unix CAN bus, this test process as the rest of the
+// system (onboard/app/probe: plan, poses from the simulated wheels, central
+// heartbeats, map, scans, /estop; a listener on the bus). Each case checks
+// the CAN traffic and /<robot>/estop_state: forward wheel speeds on a
+// straight plan, the curvature on an arc, zero-velocity frames by each
+// e-stop source's deadline, the latch after the source recovers, the reset.
+// Timings are printed (HIL-METRIC style), never asserted beyond the
+// functional deadline + slack.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "onboard/app/probe/probe.hpp"
+#include "shared/msg/dds/testing/test_domain.hpp"
+
+extern char** environ;
+
+namespace pecman::onboard {
+namespace {
+
+namespace fs = std::filesystem;
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// Waits up to timeout for pid; returns its exit status (-1 if it did not exit).
+int waitExit(pid_t pid, double timeout, double* took = nullptr) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    int st = 0;
+    if (::waitpid(pid, &st, WNOHANG) == pid) {
+      if (took) *took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    }
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(timeout)) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class OnboardIntegration : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto id = dds::testing::testDomainId();
+    ASSERT_TRUE(id.ok()) << id.error().message;
+    domain_ = *id;
+    dir_ = fs::temp_directory_path() / ("pecman-onboard-it-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (onboard_ > 0) {
+      ::kill(onboard_, SIGKILL);
+      waitExit(onboard_, 5);
+    }
+    if (sim_ > 0) {
+      ::kill(sim_, SIGCONT);
+      ::kill(sim_, SIGKILL);
+      waitExit(sim_, 5);
+    }
+    if (HasFailure()) {
+      std::printf("--- onboard.log\n%s--- motor_sim.log (tail)\n", slurp(dir_ / "onboard.log").c_str());
+    }
+    fs::remove_all(dir_);
+  }
+
+  // Writes the config (the shipped file + a unix bus + this test's domain).
+  std::string writeConfig(const std::string& profile, const std::string& extra = "") {
+    std::string yaml = slurp(std::string(PECMAN_SOURCE_DIR) + "/config/onboard.yaml");
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const auto at = yaml.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      yaml.replace(at, from.size(), to);
+    };
+    replace("bus: socketcan:can0", "bus: unix:" + (dir_ / "{robot}-can").string());
+    replace("profile: pecman", "profile: " + profile);
+    replace("  # domain_id: 0", "  domain_id: " + std::to_string(domain_));
+    replace("realtime: auto", "realtime: off");
+    yaml += extra;
+    const std::string path = (dir_ / "onboard.yaml").string();
+    std::ofstream(path) << yaml;
+    return path;
+  }
+
+  // Starts the motor simulator and pecman-onboard, runs the probe scenario.
+  probe::ProbeReport run(const std::string& scenario, const std::string& profile = "pecman",
+                         const std::string& robot = "", double slack = 0.1) {
+    const std::string cfg_path = writeConfig(profile);
+    app::ConfigOverrides ov;
+    if (!robot.empty()) ov.robot = robot;
+    auto cfg = app::loadConfig(cfg_path, ov);
+    EXPECT_TRUE(cfg.ok()) << (cfg.ok() ? "" : cfg.error().message);
+    if (!cfg) return {};
+    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile},
+                 (dir_ / "motor_sim.log").string());
+    EXPECT_GT(sim_, 0);
+    probe::ProbeOptions o;
+    o.cfg = *cfg;
+    o.scenario = scenario;
+    o.slack = slack;
+    o.domain_id = domain_;
+    o.motor_pid = sim_;
+    o.repeat = 30;
+    const std::string bus_dir = cfg->can_bus.substr(5);
+    o.trigger_cmd = "touch '" + bus_dir + "/down'";
+    o.recover_cmd = "rm -f '" + bus_dir + "/down'";
+    o.log_file = (dir_ / "frames.log").string();
+    // The probe listens before pecman-onboard's first frame (ODrive start-up).
+    std::thread starter([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      std::vector<std::string> args{PECMAN_ONBOARD_BIN, "--config", cfg_path};
+      if (!robot.empty()) args.insert(args.end(), {"--robot", robot});
+      onboard_ = spawn(args, (dir_ / "onboard.log").string());
+    });
+    probe::ProbeReport r = probe::runProbe(o);
+    starter.join();
+    for (const auto& [k, v] : r.metrics) {
+      std::printf("HIL-METRIC %s=%.6g\n", k.c_str(), v);
+      RecordProperty(k, std::to_string(v));
+    }
+    for (const auto& f : r.failures) ADD_FAILURE() << scenario << ": " << f;
+    stopOnboard();
+    return r;
+  }
+
+  void stopOnboard() {
+    if (onboard_ <= 0) return;
+    ::kill(onboard_, SIGTERM);
+    double took = 0.0;
+    const int rc = waitExit(onboard_, 5.0, &took);
+    EXPECT_EQ(rc, 0) << "pecman-onboard did not exit cleanly on SIGTERM";
+    if (rc >= 0) onboard_ = -1;
+    std::printf("HIL-METRIC onboard_shutdown_s=%.4f\n", took);
+  }
+
+  std::uint32_t domain_ = 0;
+  fs::path dir_;
+  pid_t sim_ = -1;
+  pid_t onboard_ = -1;
+};
+
+TEST_F(OnboardIntegration, StraightPlanGivesForwardWheelSpeeds) { EXPECT_TRUE(run("drive-straight").ok); }
+TEST_F(OnboardIntegration, CurvedPlanTurnsLeft) { EXPECT_TRUE(run("drive-curve").ok); }
+
+TEST_F(OnboardIntegration, CentralHeartbeatLostStopsAndStaysLatched) {
+  EXPECT_TRUE(run("central-lost").ok);
+  const std::string log = slurp(dir_ / "onboard.log");
+  EXPECT_NE(log.find("central heartbeat lost"), std::string::npos);
+  EXPECT_NE(log.find("e-stop reset: done"), std::string::npos);
+}
+
+TEST_F(OnboardIntegration, ExternalEStopOverDdsAndReset) { EXPECT_TRUE(run("external").ok); }
+TEST_F(OnboardIntegration, PlanStale) { EXPECT_TRUE(run("plan-stale").ok); }
+TEST_F(OnboardIntegration, PoseStale) { EXPECT_TRUE(run("pose-stale").ok); }
+TEST_F(OnboardIntegration, MotorControllerLost) { EXPECT_TRUE(run("motor-lost").ok); }
+TEST_F(OnboardIntegration, BusDown) { EXPECT_TRUE(run("bus-down").ok); }
+TEST_F(OnboardIntegration, ScanPointsInStopZone) { EXPECT_TRUE(run("scan-zone").ok); }
+TEST_F(OnboardIntegration, ObstaclesFromResidualClustering) { EXPECT_TRUE(run("obstacles").ok); }
+TEST_F(OnboardIntegration, ODriveStartupSequenceAndDriving) { EXPECT_TRUE(run("odrive-startup", "odrive").ok); }
+TEST_F(OnboardIntegration, ODriveCentralLost) { EXPECT_TRUE(run("central-lost", "odrive").ok); }
+
+TEST_F(OnboardIntegration, RobotOverrideSelectsTopicsAndBus) {
+  EXPECT_TRUE(run("drive-straight", "pecman", "robot3").ok);
+  EXPECT_TRUE(fs::exists(dir_ / "robot3-can"));
+  EXPECT_NE(slurp(dir_ / "onboard.log").find("robot robot3: topics /robot3/"), std::string::npos);
+}
+
+// Measurement, not a check: external e-stop -> zero-velocity frame, 30 cycles.
+TEST_F(OnboardIntegration, ExternalEStopLatency) {
+  const auto r = run("latency");
+  EXPECT_TRUE(r.ok);
+  const std::string log = slurp(dir_ / "onboard.log");
+  const auto at = log.find("stats loop_lateness");
+  if (at != std::string::npos) std::printf("%s\n", log.substr(at).c_str());
+}
+
+}  // namespace
+}  // namespace pecman::onboard
