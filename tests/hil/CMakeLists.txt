@@ -85,3 +85,11 @@ pecman_hil_scenario(dds_loopback CROSS)  # CROSS: needs cyclonedds-dev:arm64
 if(TARGET pecman-motor-sim AND TARGET pecman-canutil)
   pecman_hil_scenario(motor_sim_heartbeat CROSS)
 endif()
+# pecman-onboard (onboard/app) with pecman-motor-sim and its test driver
+# pecman-onboard-probe in the VM (docs/ONBOARD.md).
+if(TARGET pecman-onboard AND TARGET pecman-onboard-probe AND TARGET pecman-motor-sim)
+  pecman_hil_scenario(onboard_drive CROSS TIMEOUT 600)
+  pecman_hil_scenario(onboard_estop CROSS TIMEOUT 900)
+  pecman_hil_scenario(onboard_bus_down CROSS TIMEOUT 600)
+  pecman_hil_scenario(onboard_odrive CROSS TIMEOUT 600)
+endif()

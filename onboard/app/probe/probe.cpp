@@ -26,7 +26,18 @@ namespace {
 
 // Drive until armed and moving forward (every scenario starts with this).
 bool start(Probe& p) {
-  if (!p.runUntil([&] { return p.moving(0.5); }, p.opt.start_timeout)) {
+  // A pecman-onboard left latched by an earlier probe run (its heartbeats
+  // stopped when that probe exited) gets a reset request, every 2 s.
+  double last_reset = -1e9;
+  const auto ready = [&] {
+    if (p.estop.valid && p.estop.active && p.estop.text.rfind("e-stop at", 0) == 0 &&
+        p.now() - last_reset > 2.0) {
+      p.publishEstop(false);
+      last_reset = p.now();
+    }
+    return p.moving(0.5);
+  };
+  if (!p.runUntil(ready, p.opt.start_timeout)) {
     p.fail(fmt("the robot did not start driving within %.0f s (estop_state: ", p.opt.start_timeout) +
            (p.estop.valid ? p.estop.text : std::string("never received")) + ")");
     return false;

@@ -57,15 +57,19 @@ void Probe::rxLoop() {
     if (::poll(&p, 1, 50) <= 0) continue;
     const double t = now();
     can::CanFrame f;
-    bool any = false;
+    bool any = false, down = false;
     {
       std::lock_guard<std::mutex> lock(rx_mutex_);
-      while (bus_->receive(f) == can_driver::RecvStatus::kFrame) {
+      can_driver::RecvStatus st;
+      while ((st = bus_->receive(f)) == can_driver::RecvStatus::kFrame) {
         rx_queue_.push_back(Rx{t, f});
         any = true;
       }
+      down = st == can_driver::RecvStatus::kBusDown || st == can_driver::RecvStatus::kError;
     }
     if (any) rx_cv_.notify_one();
+    // An interface that is down keeps the fd readable (ENETDOWN): do not spin.
+    if (down) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
