@@ -16,7 +16,7 @@ using detail::unitOrZero;
 
 namespace {
 
-constexpr int kFan = 16;
+constexpr std::size_t kFan = 16;
 
 core::CoordCommand hold(const AgentState& a, int king) {
   return core::CoordCommand{core::CoordMode::kHold, a.pos, 0.0, king};
@@ -48,21 +48,12 @@ void Coordinator::planFlees(const Input& in, int king, std::span<core::CoordComm
   }
 }
 
-bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) const {
-  const AgentState& K = in.agents[king];
+std::size_t Coordinator::fleeCandidates(const Input& in, int i, const Vec2& q, const Vec2& t,
+                                       const Vec2& ref, std::span<Vec2> cands) const {
+  // Left or right of the King's path: its own side first (the side it chose
+  // last step while that stays usable), then every direction, the most
+  // "away" (ref) first.
   const AgentState& a = in.agents[i];
-  Vec2 q(0.0, 0.0), t(0.0, 0.0);
-  double s = 0.0;
-  detail::polylineClosest(tube_, a.pos, &q, &t, &s);
-  Vec2 away = unitOrZero(a.pos - K.pos);
-  if (away.isZero()) away = t.isZero() ? Vec2(1.0, 0.0) : perpLeft(t);
-  const bool ahead = s > 1e-9 && !t.isZero();
-  const Vec2 ref = ahead ? t : away;  // the retreat direction
-
-  // Candidates in order of preference: left or right of the King's path (its
-  // own side first; the side it chose last step while that stays usable),
-  // then every direction, the most "away" first.
-  std::array<Vec2, kFan + 3> cands;
   std::size_t n_cands = 0;
   if (!t.isZero()) {
     const Vec2 n = perpLeft(t);
@@ -79,13 +70,28 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
     cands[n_cands++] = -side * n;
   }
   std::array<Vec2, kFan> fan;
-  for (int k = 0; k < kFan; ++k) {
-    const double ang = 2.0 * std::numbers::pi * k / kFan;
-    fan[static_cast<std::size_t>(k)] = Vec2(std::cos(ang), std::sin(ang));
+  for (std::size_t k = 0; k < kFan; ++k) {
+    const double ang = 2.0 * std::numbers::pi * static_cast<double>(k) / kFan;
+    fan[k] = Vec2(std::cos(ang), std::sin(ang));
   }
   std::stable_sort(fan.begin(), fan.end(),
                    [&](const Vec2& x, const Vec2& y) { return x.dot(ref) > y.dot(ref); });
   for (const Vec2& u : fan) cands[n_cands++] = u;
+  return n_cands;
+}
+
+bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) const {
+  const AgentState& K = in.agents[king];
+  const AgentState& a = in.agents[i];
+  Vec2 q(0.0, 0.0), t(0.0, 0.0);
+  double s = 0.0;
+  detail::polylineClosest(tube_, a.pos, &q, &t, &s);
+  Vec2 away = unitOrZero(a.pos - K.pos);
+  if (away.isZero()) away = t.isZero() ? Vec2(1.0, 0.0) : perpLeft(t);
+  const bool ahead = s > 1e-9 && !t.isZero();
+  const Vec2 ref = ahead ? t : away;  // the retreat direction
+  std::array<Vec2, kFan + 3> cands;
+  const std::size_t n_cands = fleeCandidates(in, i, q, t, ref, cands);
 
   // A direction is usable if its probe is free of walls and parked agents
   // and does not head back towards the King. First pass: also free of the

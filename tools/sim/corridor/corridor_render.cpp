@@ -40,32 +40,8 @@ cv::Size panelSize(const Scenario& s, double px) {
   return cv::Size(w + (w & 1), h + (h & 1));  // even sizes for video encoders
 }
 
-void drawPanel(cv::Mat& img, const CorridorTrial& tr, std::size_t fi, double radius,
-               const std::string& title, const RenderStyle& st) {
-  const Scenario& s = tr.scenario;
-  const Frame& f = tr.frames[fi];
-  const Canvas cv_{st.px_per_m, s.walls.bounds().height()};
-  img.setTo(cv::Scalar(255, 255, 255));
-  for (const core::Segment& w : s.walls.walls()) {
-    cv::line(img, cv_.at(w.a), cv_.at(w.b), cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  }
+void drawAgents(cv::Mat& img, const Canvas& cv_, const Frame& f, double radius) {
   const std::size_t n = f.pos.size();
-  for (std::size_t i = 0; i < n && i < s.goals.size(); ++i) {
-    const cv::Point g = cv_.at(s.goals[i]);
-    const int k = cv_.len(0.25);
-    cv::line(img, g - cv::Point(k, k), g + cv::Point(k, k), colour(i), 2, cv::LINE_AA);
-    cv::line(img, g - cv::Point(k, -k), g + cv::Point(k, -k), colour(i), 2, cv::LINE_AA);
-  }
-  // Trails.
-  const double dt = tr.frames.size() > 1 ? tr.frames[1].t - tr.frames[0].t : 0.05;
-  const std::size_t back = static_cast<std::size_t>(st.trail_s / std::max(dt, 1e-3));
-  const std::size_t first = fi > back ? fi - back : 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = first; k + 1 <= fi; ++k) {
-      cv::line(img, cv_.at(tr.frames[k].pos[i]), cv_.at(tr.frames[k + 1].pos[i]), pale(colour(i)), 2,
-               cv::LINE_AA);
-    }
-  }
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Point c = cv_.at(f.pos[i]);
     const int r = cv_.len(radius);
@@ -96,6 +72,35 @@ void drawPanel(cv::Mat& img, const CorridorTrial& tr, std::size_t fi, double rad
     cv::putText(img, std::to_string(i), c + cv::Point(-5, -r - 6), cv::FONT_HERSHEY_SIMPLEX, 0.45,
                 cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
+}
+
+void drawPanel(cv::Mat& img, const CorridorTrial& tr, std::size_t fi, double radius,
+               const std::string& title, const RenderStyle& st) {
+  const Scenario& s = tr.scenario;
+  const Frame& f = tr.frames[fi];
+  const Canvas cv_{st.px_per_m, s.walls.bounds().height()};
+  img.setTo(cv::Scalar(255, 255, 255));
+  for (const core::Segment& w : s.walls.walls()) {
+    cv::line(img, cv_.at(w.a), cv_.at(w.b), cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  }
+  const std::size_t n = f.pos.size();
+  for (std::size_t i = 0; i < n && i < s.goals.size(); ++i) {
+    const cv::Point g = cv_.at(s.goals[i]);
+    const int k = cv_.len(0.25);
+    cv::line(img, g - cv::Point(k, k), g + cv::Point(k, k), colour(i), 2, cv::LINE_AA);
+    cv::line(img, g - cv::Point(k, -k), g + cv::Point(k, -k), colour(i), 2, cv::LINE_AA);
+  }
+  // Trails.
+  const double dt = tr.frames.size() > 1 ? tr.frames[1].t - tr.frames[0].t : 0.05;
+  const std::size_t back = static_cast<std::size_t>(st.trail_s / std::max(dt, 1e-3));
+  const std::size_t first = fi > back ? fi - back : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = first; k + 1 <= fi; ++k) {
+      cv::line(img, cv_.at(tr.frames[k].pos[i]), cv_.at(tr.frames[k + 1].pos[i]), pale(colour(i)), 2,
+               cv::LINE_AA);
+    }
+  }
+  drawAgents(img, cv_, f, radius);
   char text[160];
   if (f.king >= 0) {
     std::snprintf(text, sizeof(text), "%s  t = %.2f s   King: agent %d", title.c_str(), f.t, f.king);
