@@ -16,6 +16,11 @@ pecman_add_library(fleet
 
 add_executable(pecman-central main.cpp)
 target_link_libraries(pecman-central PRIVATE pecman::fleet pecman::warnings)
+# Under TSan, the suppressions for the uninstrumented libddsc (only reports
+# with a libddsc frame; races in our code still show).
+if(PECMAN_SANITIZE MATCHES "thread")
+  target_sources(pecman-central PRIVATE ${PECMAN_DDS_TSAN_SUPPRESSIONS_SOURCE})
+endif()
 
 # pecman-bench-fleet: delta log vs moodycamel::ConcurrentQueue, the 16-robot
 # Hospital scaling run, grid -> walls on 4000x4000 (tools/bench/fleet_*.cpp).

@@ -45,7 +45,8 @@ class FleetBadInput : public ::testing::Test {
     auto cfg = parseConfig(R"(
 planning: {bounds: [0, 0, 20, 20], planner: {iterations: 1500}}
 ingest: {max_grid_cells: 20000}
-rates: {markers_hz: 0}
+rates: {markers_hz: 0, plan_republish_s: 0.1}
+timeouts: {pose_lost_s: 0.3, lost_obstacle_s: 1.0}
 robots:
   - {name: robot1, goal: [15, 15]}
   - {name: robot2, transform: {x: 1, y: 1, yaw: 0}}
@@ -201,6 +202,34 @@ TEST_F(FleetBadInput, RobotsNotInTheConfigAreNotSubscribed) {
   EXPECT_FALSE(w->waitForReaders(1, 1s).ok());
   ASSERT_TRUE(w->write(*msg::toPoseStampedMsg(core::Pose2{1, 1, 0}, header("robot9/map"))).ok());
   EXPECT_EQ(server_->counters().poses.load(), 0u);
+}
+
+// Lost-robot handling end to end: when its poses stop, a robot's plan is no
+// longer published (after pose_lost_s); when they return, planning resumes.
+TEST_F(FleetBadInput, ALostRobotsPlanStopsAndResumesWithItsPoses) {
+  ASSERT_TRUE(planArrives());
+  const auto published = [&] { return server_->counters().plans_published.load(); };
+  // No poses from here on: lost after 0.3 s. Wait (bounded) until no plan
+  // was published for 0.4 s (a live robot gets one every 0.1 s)...
+  std::uint64_t before = published();
+  const bool quiet = eventually([&] {
+    const std::uint64_t n = published();
+    std::this_thread::sleep_for(400ms);
+    const bool still = published() == n;
+    before = published();
+    return still;
+  });
+  ASSERT_TRUE(quiet) << "plans kept coming for a robot without poses";
+  // ...and it stays quiet.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(published(), before) << "plans were published for a lost robot";
+  while (plan_->takeOne().value()) {
+  }
+  auto late = plan_->waitForData(100ms);
+  ASSERT_TRUE(late.ok());
+  EXPECT_FALSE(*late);
+  EXPECT_TRUE(planArrives());  // poses again: resumed
+  EXPECT_GT(published(), before);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "shared/core/walls_io.hpp"
+#include "shared/msg/convert_fleet.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/fleet/central_process.hpp"
 #include "tests/integration/fleet/fake_world.hpp"
@@ -66,6 +67,20 @@ void runFleet(const char* mode) {
   auto world = FakeWorld::create(*pp, *truth, robots, FakeWorldOptions{});
   ASSERT_TRUE(world.ok()) << world.error().message;
 
+  // The coordination commands robot1 gets (King / follow / flee / ...).
+  auto coord = dds::Reader<msg::idl::CoordCommand>::create(*pp, "/robot1/coord", dds::qos::coordCommand());
+  ASSERT_TRUE(coord.ok()) << coord.error().message;
+  std::size_t commands = 0, bad_frames = 0;
+  int max_king = -1;
+  auto takeCommands = [&] {
+    (void)coord->take([&](const msg::idl::CoordCommand& m, const dds::SampleInfo&) {
+      auto c = msg::fromDds(m);
+      if (!c) return;
+      ++commands;
+      bad_frames += c->header.frame_id == "robot1/map" && c->value.robot == "robot1" ? 0 : 1;
+      max_king = std::max(max_king, static_cast<int>(c->value.command.king));
+    });
+  };
   CentralProcess central(configYaml(*domain, cases, mode));
   ASSERT_TRUE(central.started());
   (*world)->start();
@@ -74,6 +89,7 @@ void runFleet(const char* mode) {
   std::size_t n_reached = 0;
   while (n_reached < cases.size() && std::chrono::steady_clock::now() - t0 < 150s) {
     std::this_thread::sleep_for(200ms);
+    takeCommands();
     ASSERT_TRUE(central.running()) << "pecman-central exited";
     for (std::size_t i = 0; i < cases.size(); ++i) {
       if (!reached[i] && core::dist((*world)->position(i), cases[i].goal) < 0.6) {
@@ -92,6 +108,10 @@ void runFleet(const char* mode) {
                             << (*world)->plansReceived(i);
   }
   EXPECT_EQ((*world)->wallCrossings(), 0) << "a robot following its plan went through a wall";
+  EXPECT_GT(commands, 20u) << "too few /robot1/coord commands";
+  EXPECT_EQ(bad_frames, 0u);
+  EXPECT_GE(max_king, 0) << "no King was ever crowned";
+  EXPECT_LT(max_king, static_cast<int>(cases.size()));
   EXPECT_EQ(central.stop(), 0) << "pecman-central did not exit cleanly";
 }
 
