@@ -23,3 +23,13 @@ pecman_add_library(onboard_probe
   DEPS pecman::onboard_app)
 add_executable(pecman-onboard-probe probe/probe_main.cpp)
 target_link_libraries(pecman-onboard-probe PRIVATE pecman::onboard_probe pecman::warnings)
+
+# Microbenchmarks (Google Benchmark, libbenchmark-dev): host builds only.
+if(PECMAN_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(pecman-bench-onboard bench_onboard.cpp)
+    target_link_libraries(pecman-bench-onboard PRIVATE pecman::onboard_app benchmark::benchmark
+                          pecman::warnings)
+  endif()
+endif()

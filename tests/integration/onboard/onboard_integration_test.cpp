@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -156,6 +157,13 @@ class OnboardIntegration : public ::testing::Test {
 
   void stopOnboard() {
     if (onboard_ <= 0) return;
+    // Resident memory after the run (reported, not asserted).
+    std::ifstream st("/proc/" + std::to_string(onboard_) + "/status");
+    for (std::string line; std::getline(st, line);) {
+      if (line.rfind("VmRSS:", 0) == 0 || line.rfind("VmHWM:", 0) == 0) {
+        std::printf("HIL-METRIC onboard_%s_kb=%ld\n", line.substr(2, 3).c_str(), std::atol(line.c_str() + 6));
+      }
+    }
     ::kill(onboard_, SIGTERM);
     double took = 0.0;
     const int rc = waitExit(onboard_, 5.0, &took);
