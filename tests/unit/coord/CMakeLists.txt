@@ -4,9 +4,10 @@ pecman_add_test(coord_test
 
 # Sim-side tests (tools/sim/corridor): only when the tools are built.
 if(TARGET pecman_corridor)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)  # reads the animation back
   pecman_add_test(corridor_test
     SOURCES orca_test.cpp corridor_layers_test.cpp corridor_monitor_test.cpp
-    DEPS pecman::corridor)
+    DEPS pecman::corridor opencv_core opencv_videoio)
   # End to end on the simulator (a few seconds).
   pecman_add_test(corridor_trial_test
     SOURCES corridor_trial_test.cpp

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/videoio.hpp>
 #include <vector>
 
 #include "tools/sim/corridor/corridor_monitor.hpp"
@@ -145,6 +146,11 @@ TEST(Render, FigureAndAnimationFilesAreWritten) {
   auto video = writeAnimation(t, 0.5, "test", (dir / "anim").string());
   ASSERT_TRUE(video.ok()) << video.error().message;
   EXPECT_GT(std::filesystem::file_size(*video), 1000u);
+  cv::VideoCapture cap(*video);
+  ASSERT_TRUE(cap.isOpened()) << *video;
+  int frames = 0;
+  for (cv::Mat m; cap.read(m);) ++frames;
+  EXPECT_EQ(frames, static_cast<int>(t.frames.size())) << "one video frame per recorded step";
   std::filesystem::remove_all(dir);
   CorridorTrial empty;
   EXPECT_FALSE(writeSnapshotFigure(empty, 0.5, "x", png).ok());
