@@ -208,6 +208,15 @@ void FleetServer::runHeartbeat() {
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / config_.rates.heartbeat_hz));
   msg::Heartbeat hb{"central", 0, msg::HeartbeatState::kOk};
   auto send = [&] {
+    if (hb.state != msg::HeartbeatState::kShuttingDown) {
+      // DEGRADED while any robot that sent poses is lost (the robots keep
+      // going on their own; an operator should look).
+      bool lost = false;
+      for (std::size_t i = 0; i < state_.size() && !lost; ++i) {
+        lost = livenessAt(state_.poseSnapshot(i).pose_time, now(), config_.timeouts.pose_lost_s) == Liveness::kLost;
+      }
+      hb.state = lost ? msg::HeartbeatState::kDegraded : msg::HeartbeatState::kOk;
+    }
     auto stamp = msg::rosTimeFromNanos(stampNanos());
     if (!stamp) return;
     auto s = msg::toHeartbeatMsg(hb, msg::Header{*stamp, config_.planning_frame});

@@ -220,6 +220,21 @@ TEST_F(FleetBadInput, ALostRobotsPlanStopsAndResumesWithItsPoses) {
     return still;
   });
   ASSERT_TRUE(quiet) << "plans kept coming for a robot without poses";
+  // The server's heartbeat says DEGRADED while a robot is lost.
+  auto hb = must(dds::Reader<msg::idl::Heartbeat>::create(*pp_, "/central/heartbeat", dds::qos::heartbeat()));
+  const auto heartbeatState = [&] {
+    std::optional<msg::HeartbeatState> st;
+    for (int i = 0; i < 40 && !st; ++i) {
+      auto d = hb.waitForData(100ms);
+      if (!d.ok() || !*d) continue;
+      auto s = hb.takeOne();
+      if (!s.ok() || !*s) continue;
+      auto m = msg::fromDds((*s)->get());
+      if (m) st = m->value.state;
+    }
+    return st;
+  };
+  EXPECT_EQ(heartbeatState(), msg::HeartbeatState::kDegraded);
   // ...and it stays quiet.
   std::this_thread::sleep_for(500ms);
   EXPECT_EQ(published(), before) << "plans were published for a lost robot";
@@ -230,6 +245,11 @@ TEST_F(FleetBadInput, ALostRobotsPlanStopsAndResumesWithItsPoses) {
   EXPECT_FALSE(*late);
   EXPECT_TRUE(planArrives());  // poses again: resumed
   EXPECT_GT(published(), before);
+  sendPose(3.0, 3.0);
+  EXPECT_TRUE(eventually([&] {
+    sendPose(3.0, 3.0);
+    return heartbeatState() == msg::HeartbeatState::kOk;
+  }));
 }
 
 }  // namespace
