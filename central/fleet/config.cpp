@@ -148,23 +148,7 @@ Result<void> readRobot(const Reader& r, RobotConfig& rc) {
   return {};
 }
 
-Result<void> readSections(const Reader& root, FleetConfig& c) {
-  if (auto k = root.expectKeys({"log_level", "dds", "planning", "robot", "rates", "timeouts", "ingest", "coord",
-                                "threads", "robots"});
-      !k) {
-    return k;
-  }
-  if (auto e = root.string("log_level", c.log_level); !e) return e;
-  if (root.has("dds")) {
-    const Reader d = root.child("dds");
-    if (auto k = d.expectKeys({"domain_id", "config"}); !k) return k;
-    std::int64_t id = -1;
-    if (auto e = firstError({d.integer("domain_id", 0, 232, id), d.string("config", c.dds_config)}); !e) return e;
-    if (id >= 0) c.dds_domain = static_cast<std::uint32_t>(id);
-  }
-  if (root.has("planning")) {
-    if (auto e = readPlanning(root.child("planning"), c); !e) return e;
-  }
+Result<void> readScalars(const Reader& root, FleetConfig& c) {
   if (root.has("robot")) {
     const Reader r = root.child("robot");
     if (auto k = r.expectKeys({"radius", "max_speed"}); !k) return k;
@@ -213,9 +197,6 @@ Result<void> readSections(const Reader& root, FleetConfig& c) {
     c.ingest.max_grid_cells = static_cast<std::uint64_t>(cells);
     c.ingest.max_deltas = static_cast<std::uint64_t>(deltas);
   }
-  if (root.has("coord")) {
-    if (auto e = readCoord(root.child("coord"), c); !e) return e;
-  }
   if (root.has("threads")) {
     const Reader r = root.child("threads");
     if (auto k = r.expectKeys({"planner_workers", "max_threads"}); !k) return k;
@@ -225,6 +206,30 @@ Result<void> readSections(const Reader& root, FleetConfig& c) {
     }
     c.threads.planner_workers = static_cast<int>(w);
     c.threads.max_threads = static_cast<int>(m);
+  }
+  return {};
+}
+
+Result<void> readSections(const Reader& root, FleetConfig& c) {
+  if (auto k = root.expectKeys({"log_level", "dds", "planning", "robot", "rates", "timeouts", "ingest", "coord",
+                                "threads", "robots"});
+      !k) {
+    return k;
+  }
+  if (auto e = root.string("log_level", c.log_level); !e) return e;
+  if (root.has("dds")) {
+    const Reader d = root.child("dds");
+    if (auto k = d.expectKeys({"domain_id", "config"}); !k) return k;
+    std::int64_t id = -1;
+    if (auto e = firstError({d.integer("domain_id", 0, 232, id), d.string("config", c.dds_config)}); !e) return e;
+    if (id >= 0) c.dds_domain = static_cast<std::uint32_t>(id);
+  }
+  if (root.has("planning")) {
+    if (auto e = readPlanning(root.child("planning"), c); !e) return e;
+  }
+  if (auto e = readScalars(root, c); !e) return e;
+  if (root.has("coord")) {
+    if (auto e = readCoord(root.child("coord"), c); !e) return e;
   }
   if (!root.has("robots")) return root.keyError("robots", "required: a list of robots (name, transform, goal)");
   const Reader rs = root.child("robots");
