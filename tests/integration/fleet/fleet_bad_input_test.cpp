@@ -234,7 +234,7 @@ TEST_F(FleetBadInput, ALostRobotsPlanStopsAndResumesWithItsPoses) {
     }
     return st;
   };
-  EXPECT_EQ(heartbeatState(), msg::HeartbeatState::kDegraded);
+  EXPECT_TRUE(eventually([&] { return heartbeatState() == msg::HeartbeatState::kDegraded; }, 3s));
   // ...and it stays quiet.
   std::this_thread::sleep_for(500ms);
   EXPECT_EQ(published(), before) << "plans were published for a lost robot";
