@@ -59,6 +59,19 @@ bool Planner::attachToBestParent(NodeId n) {
   return true;
 }
 
+bool Planner::lrzPathBlocked(Vec2 robot) const {
+  const auto& pts = path_.points;
+  if (pts.size() < 2) return false;
+  Vec2 from = robot;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const core::Segment s{from, pts[i]};
+    if (core::pointSegmentDistance(robot, s) > lrz_) break;  // left the LRZ
+    if (!segmentZonesClear(s.a, s.b)) return true;
+    from = pts[i];
+  }
+  return false;
+}
+
 int Planner::restoreDynamic() {
   int restored = 0;
   std::vector<NodeId> seeds;
@@ -194,7 +207,7 @@ void Planner::rewireCascade(NodeId root) {
     stamp_[v] = visited;
     const Vec2 pv = tree_.pos(v);
     NodeId best = kNoNode;
-    double best_cost = tree_.cost(v) - 1e-9;
+    double best_cost = tree_.cost(v) - params_.rewireGain();
     tree_.forNear(pv, params_.step, [&](NodeId b, double d2) {
       if (b == cur || b == v || !tree_.inMain(b) || stamp_[b] == in_subtree) return;
       const double c = tree_.cost(b) + std::sqrt(d2);
@@ -226,7 +239,7 @@ bool Planner::improveParent(NodeId v) {
   const Vec2 pv = tree_.pos(v);
   const NodeId cur = tree_.parent(v);
   NodeId best = kNoNode;
-  double best_cost = tree_.cost(v) - 1e-9;
+  double best_cost = tree_.cost(v) - params_.rewireGain();
   tree_.forNear(pv, params_.step, [&](NodeId b, double d2) {
     if (b == cur || b == v || !tree_.inMain(b)) return;
     const double c = tree_.cost(b) + std::sqrt(d2);
@@ -266,7 +279,7 @@ void Planner::pushImprovements(std::vector<NodeId>& seeds) {
     });
     for (NodeId v : scratch_) {
       const double c = tree_.cost(u) + core::dist(pu, tree_.pos(v));
-      if (c >= tree_.cost(v) - 1e-9 || !segmentClear(pu, tree_.pos(v))) continue;
+      if (c >= tree_.cost(v) - params_.rewireGain() || !segmentClear(pu, tree_.pos(v))) continue;
       tree_.reparent(v, u);
       tree_.setCost(v, tree_.cost(u) + tree_.len(v));
       tree_.setEpoch(v, epoch);
@@ -478,6 +491,14 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
   rep.restored = restoreDynamic();
 
   bool pruned = false, hot = false, sampled = false, static_done = false, rebuilt = false;
+  // SMART's lazy validity: only the part of the current path inside the LRZ
+  // is checked against the hazard zones. If it is blocked the tree is
+  // pruned before a new path is extracted (and this counts as a replan).
+  if (!zones_.empty() && lrzPathBlocked(robot)) {
+    rep.replanned = true;
+    pruned = true;
+    pruneZones(rep);
+  }
   RepairReport srep;
   Extract e = Extract::kNoAttach;
   bool improved = false;
@@ -519,8 +540,10 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
     } else if (!sampled) {
       sampled = true;
       rep.samples = fallbackSamples(robot);
-    } else if (!rebuilt && !rebuild_futile_) {
-      // Repairs failed: the tree is cut off (walls, or walls and people).
+    } else if (!rebuilt && !rebuild_futile_ && (static_done || stuck_calls_ >= kStuckCalls)) {
+      // Repairs failed after a static repair, or the robot has been stuck
+      // for a while: the tree is cut off by walls, rebuild it. A robot that
+      // only waits for people to move does not rebuild.
       rebuilt = true;
       forceRebuild(false);
     } else {
@@ -532,6 +555,9 @@ MorphReport Planner::onObstacles(std::span<const Obstacle> obstacles, Vec2 robot
     path_ = Path{};
     rep.stopped = true;
     if (rebuilt) rebuild_futile_ = true;
+    stuck_calls_ = rebuilt ? 0 : stuck_calls_ + 1;
+  } else {
+    stuck_calls_ = 0;
   }
   rep.micros = sw.elapsedMicros();
   if (rep.replanned || rep.static_repairs > 0) {

@@ -38,6 +38,7 @@ core::Result<void> Params::validate() const {
   if (iterations < 1 || iterations > 50'000'000) return bad("iterations", "must be in 1..5e7");
   if (!nonNegative(node_cell)) return bad("node_cell", "must be >= 0 (0 = step / 2)");
   if (!nonNegative(attach_radius)) return bad("attach_radius", "must be >= 0 (0 = 2 * step)");
+  if (!nonNegative(rewire_min_gain) || rewire_min_gain > 1.0) return bad("rewire_min_gain", "must be in [0, 1]");
   if (!nonNegative(t_rh)) return bad("t_rh", "must be >= 0 seconds");
   if (!nonNegative(t_oh)) return bad("t_oh", "must be >= 0 seconds");
   if (!nonNegative(min_lrz)) return bad("min_lrz", "must be >= 0 metres");

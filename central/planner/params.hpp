@@ -28,8 +28,20 @@ struct Params {
   double clearance = 0.5;       ///< robot radius: edges keep this distance to walls [m]
   double gamma_factor = 1.1;    ///< multiplier on the RRT* gamma* (OMPL's rewire factor)
   int iterations = 5000;        ///< samples per (re)build
+  /// Growth order. true: the samples of a (re)build are drawn as one batch
+  /// and inserted nearest-to-the-goal first (each insertion a full RRT*
+  /// extend: choose-parent + rewire; samples without a valid parent get one
+  /// retry after the batch). Cost propagation then touches small subtrees
+  /// only: measured 5x faster on 160K-node trees with equal or lower path
+  /// cost. false: the classic one-sample-at-a-time random order.
+  bool ordered_batches = true;
   double node_cell = 0.0;       ///< node-grid cell [m]; 0 = step / 2
   double attach_radius = 0.0;   ///< robot-to-tree attach search radius [m]; 0 = 2 * step
+  /// A rewire must lower a node's cost by more than this fraction of the step
+  /// (1e-3: 1 mm for a 1 m step). Near-zero gains otherwise re-propagate
+  /// costs through huge subtrees for no visible benefit; measured: the same
+  /// path costs, 3x faster growth on 160K-node trees (docs/BENCHMARKS.md).
+  double rewire_min_gain = 1e-3;
 
   // --- SMART dynamic obstacles ------------------------------------------
   double t_rh = 0.8;            ///< LRZ time horizon [s]: LRZ radius = t_rh * robot speed
@@ -46,6 +58,7 @@ struct Params {
 
   /// Empty if valid, else a message naming the first bad field.
   core::Result<void> validate() const;
+  double rewireGain() const { return rewire_min_gain * step; }
   double nodeCell() const { return node_cell > 0.0 ? node_cell : 0.5 * step; }
   double attachRadius() const { return attach_radius > 0.0 ? attach_radius : 2.0 * step; }
 };

@@ -51,11 +51,17 @@ Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child) 
       cand_.push_back({d + tree_.cost(q), q, d});
     });
     if (cand_.empty()) continue;
-    std::sort(cand_.begin(), cand_.end(), [](const Candidate& a, const Candidate& b) {
-      return a.key < b.key || (a.key == b.key && a.node < b.node);
-    });
+    // Best first from a heap (usually the first one works); at most 64
+    // candidates are examined per radius.
+    auto worse = [](const Candidate& x, const Candidate& y) {
+      return x.key > y.key || (x.key == y.key && x.node > y.node);
+    };
+    std::make_heap(cand_.begin(), cand_.end(), worse);
     int tries = 0;
-    for (const Candidate& c : cand_) {
+    for (std::size_t examined = 0; !cand_.empty() && examined < 64; ++examined) {
+      std::pop_heap(cand_.begin(), cand_.end(), worse);
+      const Candidate c = cand_.back();
+      cand_.pop_back();
       const Vec2 q = tree_.pos(c.node);
       if (!map_.segmentClear(robot, q, rc) || !segmentZonesClear(robot, q)) continue;
       any_candidate = true;

@@ -156,6 +156,8 @@ class Planner {
   bool chooseParentAndLink(NodeId n, bool check_zones);
   void rewireAround(NodeId n, bool check_zones);
   Vec2 sampleFree();
+  void relayout();  // Tree::renumber + remap every id the planner holds
+  void growBatch(int iterations, GrowReport& rep);
 
   // path.cpp
   Extract extract(Vec2 robot, Path& out, NodeId* blocked_child = nullptr);
@@ -178,6 +180,7 @@ class Planner {
   // morph.cpp
   void computeZones(std::span<const Obstacle> obstacles, Vec2 robot, double robot_speed);
   int restoreDynamic();
+  bool lrzPathBlocked(Vec2 robot) const;
   void pruneZones(MorphReport& rep);
   bool hotNodeRepair(Vec2 robot, Vec2 centre, double max_radius);
   bool hotNodeRings(Vec2 robot, Vec2 centre, double max_radius);
@@ -207,6 +210,8 @@ class Planner {
   Vec2 robot_{0.0, 0.0};
   Vec2 block_point_{0.0, 0.0};     // where the last extraction met an invalid edge
   bool rebuild_futile_ = false;   // last forced rebuild found no path; wait for new walls
+  int stuck_calls_ = 0;           // consecutive onObstacles calls without a path
+  static constexpr int kStuckCalls = 40;  // then a rebuild is tried (2 s at 20 Hz)
 
   std::vector<NodeId> orphans_;    // static cut roots awaiting reconnection
   std::vector<NodeId> dyn_pruned_; // nodes pruned by OHZs

@@ -147,6 +147,10 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
     if (map_.addWall(*clipped)) ++rep.new_walls;
   }
   if (rep.new_walls == 0) return rep;
+  // Static repair is structural: hazard zones of the last step do not take
+  // part (onObstacles prunes for them right after).
+  std::vector<Zone> saved_zones;
+  saved_zones.swap(zones_);
   robot_ = robot;
   rebuild_futile_ = false;
   block_point_ = robot;
@@ -199,6 +203,7 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
   rep.path_found = (e == Extract::kOk);
   if (rep.path_found) rebuild_futile_ = false;
   if (!rep.path_found) path_ = Path{};
+  zones_.swap(saved_zones);
   rep.micros = sw.elapsedMicros();
   if (!rep.skipped) counters_.replan_micros += rep.micros;
   return rep;

@@ -177,6 +177,39 @@ std::size_t Tree::gatherNear(const Vec2& p, double r, std::vector<NodeId>& ids,
   return k - start;
 }
 
+std::vector<NodeId> Tree::renumber(NodeId root) {
+  std::vector<NodeId> map(nodes_.size(), kNoNode);
+  std::vector<NodeId> order;
+  order.reserve(live_);
+  forSubtree(root, [&](NodeId n) {
+    map[n] = static_cast<NodeId>(order.size());
+    order.push_back(n);
+  });
+  for (NodeId n = 0; n < static_cast<NodeId>(nodes_.size()); ++n) {
+    if (map[n] == kNoNode && nodes_[n].tree_id != kFreeSlot) {
+      map[n] = static_cast<NodeId>(order.size());
+      order.push_back(n);
+    }
+  }
+  auto remap = [&](NodeId id) { return id == kNoNode ? kNoNode : map[id]; };
+  std::vector<Node> fresh(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    Node n = nodes_[order[i]];
+    n.parent = remap(n.parent);
+    n.first_child = remap(n.first_child);
+    n.next_sibling = remap(n.next_sibling);
+    n.prev_sibling = remap(n.prev_sibling);
+    n.old_parent = remap(n.old_parent);
+    fresh[i] = n;
+  }
+  nodes_.swap(fresh);
+  free_.clear();
+  for (auto& cell : cells_) {
+    for (Entry& e : cell) e.id = map[e.id];
+  }
+  return map;
+}
+
 NodeId Tree::rootOf(NodeId n) const {
   while (nodes_[n].parent != kNoNode) n = nodes_[n].parent;
   return n;

@@ -108,6 +108,12 @@ class Tree {
   /// chain from a to the old root) and links a under `new_parent`. Edge
   /// epochs move with their edges. Costs/tree ids below are not updated.
   void rerootAndLink(NodeId a, NodeId new_parent);
+  /// Renumbers the live nodes so that the subtree of `root` is laid out in
+  /// pre-order (every subtree a contiguous range, so walks stream through
+  /// memory), followed by all other live nodes; free slots disappear.
+  /// Returns old id -> new id (kNoNode for free slots). Invalidates every
+  /// NodeId held outside the tree.
+  std::vector<NodeId> renumber(NodeId root);
   /// The root of n's tree (walks the parent chain).
   NodeId rootOf(NodeId n) const;
   /// A fresh disjoint-subtree id.

@@ -1,53 +1,60 @@
 #include "tools/sim/known_walls.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pecman::sim {
 
-std::size_t KnownWalls::add(std::size_t w, double t0, double t1,
-                            std::vector<std::pair<double, double>>& fresh) {
-  if (t1 < t0) std::swap(t0, t1);
-  t0 = std::clamp(t0, 0.0, 1.0);
-  t1 = std::clamp(t1, 0.0, 1.0);
-  auto& iv = known_[w];
-  const std::size_t before = fresh.size();
-  // Uncovered parts of [t0, t1].
-  double cursor = t0;
-  for (const auto& [a, b] : iv) {
-    if (b < cursor) continue;
-    if (a > t1) break;
-    if (a > cursor) fresh.emplace_back(cursor, a);
-    cursor = std::max(cursor, b);
-    if (cursor >= t1) break;
+KnownWalls::KnownWalls(const std::vector<core::Segment>& walls, double cell)
+    : walls_(&walls), cell_(cell > 0.0 ? cell : 0.5), known_(walls.size()) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const double len = walls[w].length();
+    known_[w].assign(std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / cell_))), 0);
   }
-  if (cursor < t1) fresh.emplace_back(cursor, t1);
-  // Merge [t0, t1] into the list.
-  std::vector<std::pair<double, double>> merged;
-  merged.reserve(iv.size() + 1);
-  bool placed = false;
-  for (const auto& seg : iv) {
-    if (seg.second < t0) {
-      merged.push_back(seg);
-    } else if (seg.first > t1) {
-      if (!placed) {
-        merged.emplace_back(t0, t1);
-        placed = true;
-      }
-      merged.push_back(seg);
+}
+
+std::uint32_t KnownWalls::cellAt(std::size_t w, double t) const {
+  const double len = (*walls_)[w].length();
+  const auto n = static_cast<std::uint32_t>(known_[w].size());
+  const double c = std::floor(std::clamp(t, 0.0, 1.0) * len / cell_);
+  return std::min(n - 1, static_cast<std::uint32_t>(std::max(0.0, c)));
+}
+
+std::size_t KnownWalls::mark(std::size_t w, std::uint32_t c0, std::uint32_t c1,
+                             std::vector<std::pair<std::uint32_t, std::uint32_t>>& fresh) {
+  if (c1 < c0) std::swap(c0, c1);
+  auto& k = known_[w];
+  c1 = std::min<std::uint32_t>(c1, static_cast<std::uint32_t>(k.size() - 1));
+  const std::size_t before = fresh.size();
+  bool open = false;
+  for (std::uint32_t c = c0; c <= c1; ++c) {
+    if (k[c]) {
+      open = false;
+      continue;
+    }
+    k[c] = 1;
+    if (open) {
+      fresh.back().second = c;
     } else {
-      t0 = std::min(t0, seg.first);
-      t1 = std::max(t1, seg.second);
+      fresh.emplace_back(c, c);
+      open = true;
     }
   }
-  if (!placed) merged.emplace_back(t0, t1);
-  iv.swap(merged);
   return fresh.size() - before;
 }
 
+core::Segment KnownWalls::piece(std::size_t w, std::uint32_t c0, std::uint32_t c1) const {
+  const core::Segment& s = (*walls_)[w];
+  const double len = s.length();
+  if (len <= 0.0) return s;
+  const double t0 = std::min(1.0, c0 * cell_ / len);
+  const double t1 = std::min(1.0, (c1 + 1) * cell_ / len);
+  return core::Segment{s.at(t0), s.at(t1)};
+}
+
 double KnownWalls::knownFraction(std::size_t w) const {
-  double sum = 0.0;
-  for (const auto& [a, b] : known_[w]) sum += b - a;
-  return sum;
+  const auto& k = known_[w];
+  return static_cast<double>(std::count(k.begin(), k.end(), 1)) / static_cast<double>(k.size());
 }
 
 }  // namespace pecman::sim

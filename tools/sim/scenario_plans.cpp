@@ -13,7 +13,7 @@ namespace {
 using core::Box;
 using core::Vec2;
 
-constexpr double kDoor = 1.6;     // doorway [m]
+constexpr double kDoor = 2.0;     // doorway [m]: a 0.5 m robot passes with room to spare
 constexpr double kPassage = 1.4;  // furniture keeps this much free space [m]
 
 // Splits [0, total] into n parts of at least `min_part`, randomly.

@@ -15,14 +15,14 @@ Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::C
   planner::Params p = config_.planner;
   p.iterations = scenario_.iterations;
   p.step = scenario_.step;
-  p.clearance = config_.robot_radius;
+  p.clearance = config_.robot_radius + config_.planning_margin;
   p.strategy = config_.strategy;
   const core::Box bounds = scenario_.walls.bounds();
   const std::size_t n = std::min(scenario_.starts.size(), scenario_.goals.size());
   core::Rng seeds(config_.seed ^ 0x5EEDULL);
   for (std::size_t i = 0; i < n; ++i) {
     auto a = std::make_unique<Agent>(static_cast<int>(i), scenario_.starts[i], scenario_.goals[i],
-                                     scenario_.walls.size(), seeds.next());
+                                     scenario_.walls.walls(), config_.wall_cell, seeds.next());
     // The building is unknown: every agent starts with an empty map.
     a->planner = std::make_unique<planner::Planner>(p, core::WallMap(bounds), a->goal, a->rng, clock_);
     agents_.push_back(std::move(a));

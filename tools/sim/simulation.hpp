@@ -2,7 +2,8 @@
 //
 // Per step: (1) LiDAR: every agent casts rays; walls, pedestrians and other
 // robots occlude; the wall portions actually hit and not yet known enter the
-// agent's map. (2) Shared perception: new portions are broadcast to every
+// agent's map (in cells of `wall_cell` along each wall, as a SLAM grid would
+// mark them). (2) Shared perception: new portions are broadcast to every
 // agent (shared mode) or stay with their finder (independent mode).
 // (3) Repair: each agent's planner repairs for new walls (strategy) and
 // morphs for dynamic obstacles (pedestrians and the other robots it sees).
@@ -42,7 +43,8 @@ struct SimConfig {
   double ped_speed_max = 2.0;    ///< [m/s]
   double goal_tolerance = 0.5;   ///< [m]
   double lookahead = 1.0;        ///< pure-pursuit carrot distance [m]
-  double min_piece = 0.05;       ///< shortest new wall portion that is reported [m]
+  double wall_cell = 0.25;       ///< walls are discovered in cells this long (as a SLAM grid) [m]
+  double planning_margin = 0.05; ///< planner clearance = robot_radius + this [m]
   std::uint64_t seed = 1;        ///< pedestrians and planner sampling
   planner::Params planner;       ///< base planner parameters (iterations/step from the scenario)
 };

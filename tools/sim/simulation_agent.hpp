@@ -13,17 +13,18 @@ namespace pecman::sim {
 using core::Vec2;
 
 struct Simulation::Agent {
-  Agent(int i, Vec2 start, Vec2 g, std::size_t true_walls, std::uint64_t seed)
-      : id(i), pos(start), goal(g), rng(seed), known(true_walls) {}
+  Agent(int i, Vec2 start, Vec2 g, const std::vector<core::Segment>& true_walls, double cell,
+        std::uint64_t seed)
+      : id(i), pos(start), goal(g), rng(seed), known(true_walls, cell) {}
   int id;
   Vec2 pos;
   Vec2 vel{0.0, 0.0};
   Vec2 goal;
   core::Rng rng;                                 // planner sampling (outlives the planner)
   std::unique_ptr<planner::Planner> planner;
-  KnownWalls known;                              // per true wall: known parameter intervals
+  KnownWalls known;                              // per true wall: known cells along it
   std::vector<core::Segment> new_walls;          // this step's new portions (own + shared)
-  std::vector<std::pair<std::size_t, std::pair<double, double>>> found;  // own, to share
+  std::vector<std::pair<std::size_t, std::pair<std::uint32_t, std::uint32_t>>> found;  // own cell runs, to share
   std::vector<Vec2> hits;                        // last scan's hit points
   std::vector<planner::Obstacle> seen_peds;      // pedestrians hit by the last scan
   std::vector<planner::Obstacle> seen_robots;    // other robots hit by the last scan

@@ -20,7 +20,7 @@ void Simulation::scanAndShare() {
   const double range = config_.sensor_range;
   const int rays = std::max(1, config_.lidar_rays);
   std::vector<Target> targets;
-  std::vector<std::pair<double, double>> fresh;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> fresh;
   std::vector<char> seen;
   for (auto& ap : agents_) {
     Agent& a = *ap;
@@ -49,16 +49,12 @@ void Simulation::scanAndShare() {
     auto flush = [&] {
       if (run_wall < 0) return;
       const auto w = static_cast<std::size_t>(run_wall);
-      const core::Segment& wall = truth.wall(w);
-      const double len = wall.length();
       run_wall = -1;
-      if ((run_t1 - run_t0) * len < config_.min_piece) return;  // not seen well enough yet
       fresh.clear();
-      a.known.add(w, run_t0, run_t1, fresh);
-      for (const auto& [u, v] : fresh) {
-        if ((v - u) * len <= 1e-9) continue;
-        a.new_walls.push_back(core::Segment{wall.at(u), wall.at(v)});
-        a.found.push_back({w, {u, v}});
+      a.known.mark(w, a.known.cellAt(w, run_t0), a.known.cellAt(w, run_t1), fresh);
+      for (const auto& [c0, c1] : fresh) {
+        a.new_walls.push_back(a.known.piece(w, c0, c1));
+        a.found.push_back({w, {c0, c1}});
         ++a.res.walls_discovered;
       }
     };
@@ -83,6 +79,7 @@ void Simulation::scanAndShare() {
         const Vec2 p = a.pos + best * dir;
         a.hits.push_back(p);
         const double s = core::closestParam(truth.wall(static_cast<std::size_t>(wall)), p);
+        // Consecutive rays on the same wall: the part between them is seen.
         if (wall == run_wall) {
           run_t0 = std::min(run_t0, s);
           run_t1 = std::max(run_t1, s);
@@ -109,15 +106,13 @@ void Simulation::scanAndShare() {
   if (!config_.shared) return;
   // Shared perception: the coordinator hands every new portion to everyone.
   for (const auto& ap : agents_) {
-    for (const auto& [w, uv] : ap->found) {
-      const core::Segment& wall = truth.wall(w);
+    for (const auto& [w, cells] : ap->found) {
       for (auto& bp : agents_) {
         if (bp.get() == ap.get() || bp->done) continue;
         fresh.clear();
-        bp->known.add(w, uv.first, uv.second, fresh);
-        for (const auto& [u, v] : fresh) {
-          if ((v - u) * wall.length() <= 1e-9) continue;
-          bp->new_walls.push_back(core::Segment{wall.at(u), wall.at(v)});
+        bp->known.mark(w, cells.first, cells.second, fresh);
+        for (const auto& [c0, c1] : fresh) {
+          bp->new_walls.push_back(bp->known.piece(w, c0, c1));
           ++bp->res.walls_received;
         }
       }

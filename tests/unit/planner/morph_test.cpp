@@ -70,8 +70,13 @@ TEST(Morph, PrunedNodesAreRestoredWhenTheObstacleLeaves) {
   p->onObstacles({}, robot, 2.5);
   const double free_cost = p->currentPath().cost;
   const std::size_t before = mainCount(*p);
-  const Obstacle person{Vec2(7, 20), Vec2(0, 0), 0.3};
+  // Stand on the path's third node (inside the LRZ).
+  ASSERT_GE(p->currentPath().points.size(), 4u);
+  Vec2 at = p->currentPath().points[2];
+  if (core::dist(at, robot) > 1.8) at = robot + (at - robot).normalized() * 1.8;
+  const Obstacle person{at, Vec2(0, 0), 1.0};  // big enough that every route near it is cut
   const MorphReport hit = p->onObstacles({&person, 1}, robot, 2.5);
+  ASSERT_TRUE(hit.replanned);
   ASSERT_GT(hit.nodes_pruned, 0);
   EXPECT_LT(mainCount(*p), before);
   const MorphReport gone = p->onObstacles({}, robot, 2.5);
