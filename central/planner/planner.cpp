@@ -157,12 +157,24 @@ void Planner::growBatch(int iterations, GrowReport& rep) {
   }
   std::sort(batch.begin(), batch.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Vec2> retry;
+  std::vector<Vec2> retry, again;
   for (const auto& [d, s] : batch) {
     if (!insert(s) && map_.pointClear(s, params_.clearance)) retry.push_back(s);
   }
-  for (const Vec2& s : retry) {
-    if (insertSample(s, false) != kNoNode) ++rep.added;
+  // Samples in the shadow of walls (no valid parent yet when their turn
+  // came) get further passes, in the same order, while passes still add
+  // nodes: each pass reaches one more hop behind the walls.
+  for (int pass = 0; pass < 32 && !retry.empty(); ++pass) {
+    again.clear();
+    for (const Vec2& s : retry) {
+      if (insertSample(s, false) != kNoNode) {
+        ++rep.added;
+      } else {
+        again.push_back(s);
+      }
+    }
+    if (again.size() == retry.size()) break;
+    retry.swap(again);
   }
 }
 

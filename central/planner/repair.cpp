@@ -190,6 +190,10 @@ RepairReport Planner::onWalls(std::span<const core::Segment> walls, Vec2 robot) 
     joined = true;
     e = extract(robot, path_);
   }
+  if (e == Extract::kNoAttach && fallbackSamples(robot) > 0) {
+    joined = true;
+    e = extract(robot, path_);
+  }
   if (e == Extract::kStaticBlocked || e == Extract::kNoAttach) {
     forceRebuild(e == Extract::kStaticBlocked);
     rep.rebuild = true;

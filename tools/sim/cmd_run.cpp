@@ -20,13 +20,15 @@ constexpr const char* kHelp = R"(usage: pecman-sim run (--scenario NAME | --map 
                      [--agents N] [--pedestrians M] [--strategy S] [--mode shared|independent]
                      --seed K --out DIR [--render] [--no-timing] [--time-limit S]
                      [--start X,Y/X,Y/...] [--goal X,Y/X,Y/...] [--iterations N]
+                     [--king on|off]
 
 Runs one trial of the PECMAN loop and writes DIR/summary.json (with --render
 also DIR/final.png and DIR/run.mp4). Scenarios: building, office, warehouse,
 hospital, airport, campus, university (cross mode: agents start at corners
 and go to the opposite corners). --map loads a ROS map_server map (YAML + PGM/PNG),
 --walls the walls text format; start/goal pairs are picked automatically in
-free space unless given. --no-timing writes the clock-measured values as 0 so
+free space unless given. --king off disables Phase 4 (Global King
+corridor coordination, on by default as in the paper's trials). --no-timing writes the clock-measured values as 0 so
 that the summary is bit-identical for the same inputs.
 Exit status: 0 all agents reached their goals, 1 some did not, 2 bad input.
 )";
@@ -48,6 +50,8 @@ int cmdRun(int argc, char** argv) {
   std::filesystem::create_directories(out);
 
   sim::Simulation simulation(std::move(scenario), w.config, timing ? &core::steadyClock() : nullptr);
+  const std::unique_ptr<sim::CorridorLayer> layer = makeCorridorLayer(w);
+  simulation.setCorridorLayer(layer.get());
   sim::Animation anim;
   sim::RenderOptions ropt;
   ropt.title = simulation.scenario().name + "  " + planner::toString(w.config.strategy) + "  " +

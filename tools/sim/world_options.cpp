@@ -3,6 +3,7 @@
 #include "central/mapping/grid_walls.hpp"
 #include "central/mapping/map_loader.hpp"
 #include "shared/core/walls_io.hpp"
+#include "tools/sim/corridor/king_layer.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -65,6 +66,9 @@ WorldOptions parseWorldOptions(CliArgs& a, bool require_seed) {
   w.goals = pointList(a, "--goal");
   if (w.starts.size() != w.goals.size()) throw CliError("--start and --goal must list as many points");
   if (auto it = a.integer("--iterations", 10, 10'000'000)) w.iterations = static_cast<int>(*it);
+  const std::string king = a.text("--king", "on");
+  if (king != "on" && king != "off") throw CliError("--king expects on or off, got '" + king + "'");
+  w.king = king == "on";
   return w;
 }
 
@@ -99,6 +103,19 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals, r, w.iterations);
   if (!s) throw CliError(s.error().message);
   return std::move(s).value();
+}
+
+}  // namespace pecman::tools
+
+namespace pecman::tools {
+
+std::unique_ptr<sim::CorridorLayer> makeCorridorLayer(const WorldOptions& w) {
+  if (!w.king) return nullptr;
+  coord::Params p;
+  p.seed = w.seed;
+  auto layer = sim::corridor::KingLayer::create(p);
+  if (!layer) throw CliError("King layer: " + layer.error().message);
+  return std::move(layer).value();
 }
 
 }  // namespace pecman::tools

@@ -2,6 +2,7 @@
 // world comes from and how the agents are configured.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,14 +21,17 @@ struct WorldOptions {
   std::uint64_t seed = 1;
   std::vector<core::Vec2> starts, goals;
   std::optional<int> iterations;
+  bool king = true;                   ///< Phase 4 (Global King) on
   sim::SimConfig config;
 };
 
 /// Reads --scenario/--map/--walls, --agents, --pedestrians, --strategy,
 /// --mode, --seed, --time-limit, --start, --goal, --iterations,
-/// --unknown-is-wall. Throws CliError naming the option on bad input.
+/// --unknown-is-wall, --king on|off. Throws CliError naming the option on bad input.
 WorldOptions parseWorldOptions(CliArgs& a, bool require_seed = true);
 /// Generates or loads the scenario. Throws CliError naming the input.
 sim::Scenario buildScenario(const WorldOptions& w);
+/// The Phase 4 layer for these options (nullptr when --king off).
+std::unique_ptr<sim::CorridorLayer> makeCorridorLayer(const WorldOptions& w);
 
 }  // namespace pecman::tools
