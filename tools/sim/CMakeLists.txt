@@ -22,7 +22,15 @@ pecman_add_library(sim_render
   DEPS pecman::sim ${OpenCV_LIBS})
 target_include_directories(pecman_sim_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
+# What the commands share: world options (scenario / --map / --walls) and the
+# campaign runner (trial table, worker processes, summary, figures).
+pecman_add_library(sim_app
+  SOURCES world_options.cpp campaign/trial_table.cpp campaign/worker_pool.cpp
+          campaign/progress.cpp campaign/summary.cpp campaign/trial_runner.cpp
+  DEPS pecman::sim pecman::corridor pecman::mapping pecman::cli nlohmann_json::nlohmann_json)
+target_compile_definitions(pecman_sim_app PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(pecman-sim main.cpp cmd_plan.cpp cmd_smart_bench.cpp cmd_corridor.cpp cmd_run.cpp
-               world_options.cpp)
-target_link_libraries(pecman-sim PRIVATE pecman::sim pecman::sim_render pecman::corridor
-                      pecman::mapping pecman::cli nlohmann_json::nlohmann_json pecman::warnings)
+               cmd_campaign.cpp)
+target_link_libraries(pecman-sim PRIVATE pecman::sim_app pecman::sim_render
+                      nlohmann_json::nlohmann_json pecman::warnings)

@@ -7,7 +7,9 @@ namespace pecman::tools {
 
 int cmdPlan(int argc, char** argv);
 int cmdSmartBench(int argc, char** argv);
-int cmdCorridor(int argc, char** argv);
-int cmdRun(int argc, char** argv);   // tools/sim/cmd_corridor.cpp (Phase 4, issue 4)
+int cmdCorridor(int argc, char** argv);   // tools/sim/cmd_corridor.cpp (Phase 4, issue 4)
+int cmdRun(int argc, char** argv);
+int cmdCampaign(int argc, char** argv);
+int cmdCampaignMerge(int argc, char** argv);
 
 }  // namespace pecman::tools

@@ -21,6 +21,8 @@ const Command kCommands[] = {
     {"smart-bench", pecman::tools::cmdSmartBench,
      "single-robot SMART benchmark: 15 moving discs in a 32 m room"},
     {"run", pecman::tools::cmdRun, "one multi-agent trial (scenario, real map or walls file)"},
+    {"campaign", pecman::tools::cmdCampaign, "the Monte-Carlo campaign (trials.csv, summary, figures)"},
+    {"campaign-merge", pecman::tools::cmdCampaignMerge, "merge campaign shard directories"},
     {"corridor", pecman::tools::cmdCorridor,
      "narrow-corridor stress test: King sequencing vs the ORCA baseline"},
 };

@@ -33,7 +33,7 @@ const std::vector<ScenarioSpec>& scenarioSpecs();
 const ScenarioSpec* findScenario(const std::string& name);
 
 /// Generates scenario `name` from `seed` in cross mode with `agents` agents
-/// (2..4): agents start at corners and go to the opposite corners. The
+/// (1..max_agents): agents start at corners and go to the opposite corners. The
 /// result always has exactly the table's wall count and is solvable for
 /// every agent (checked; another layout is drawn if not).
 core::Result<Scenario> generateScenario(const std::string& name, std::uint64_t seed, int agents,

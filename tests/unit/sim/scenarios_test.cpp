@@ -1,0 +1,92 @@
+// The Table I generators: exact wall counts, solvable for every agent,
+// deterministic per seed, different across seeds.
+#include <gtest/gtest.h>
+
+#include "tools/sim/scenario.hpp"
+
+namespace pecman::sim {
+namespace {
+
+class ScenarioTableTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScenarioTableTest, ExactWallCountSolvableAndInside) {
+  const ScenarioSpec* spec = findScenario(GetParam());
+  ASSERT_NE(spec, nullptr);
+  for (std::uint64_t seed : {1u, 2u}) {
+    const int agents = spec->max_agents;
+    auto s = generateScenario(spec->name, seed, agents);
+    ASSERT_TRUE(s) << s.error().message;
+    EXPECT_EQ(static_cast<int>(s->walls.size()), spec->walls) << spec->name << " seed " << seed;
+    EXPECT_EQ(s->iterations, spec->iterations);
+    ASSERT_EQ(static_cast<int>(s->starts.size()), agents);
+    ASSERT_EQ(s->goals.size(), s->starts.size());
+    for (std::size_t i = 0; i < s->starts.size(); ++i) {
+      for (core::Vec2 p : {s->starts[i], s->goals[i]}) {
+        EXPECT_GT(p.x(), 0.0);
+        EXPECT_GT(p.y(), 0.0);
+        EXPECT_LT(p.x(), spec->size);
+        EXPECT_LT(p.y(), spec->size);
+        EXPECT_GE(s->walls.nearestWallDistance(p), 0.5) << "agent " << i << " too close to a wall";
+      }
+      EXPECT_TRUE(reachable(s->walls, s->starts[i], s->goals[i], 0.5))
+          << spec->name << " seed " << seed << " agent " << i;
+      // Cross mode: the goal is the opposite corner's region.
+      EXPECT_GT((s->goals[i] - s->starts[i]).norm(), 0.5 * spec->size);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TableI, ScenarioTableTest,
+                         ::testing::Values("building", "office", "warehouse", "hospital", "airport",
+                                           "campus", "university"));
+
+std::vector<double> flatten(const Scenario& s) {
+  std::vector<double> v;
+  for (const auto& w : s.walls.walls()) {
+    v.insert(v.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
+  }
+  return v;
+}
+
+TEST(ScenarioTest, SameSeedSameWorldOtherSeedOtherWorld) {
+  auto a = generateScenario("office", 7, 4);
+  auto b = generateScenario("office", 7, 4);
+  auto c = generateScenario("office", 8, 4);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(flatten(*a), flatten(*b));
+  EXPECT_NE(flatten(*a), flatten(*c));
+}
+
+TEST(ScenarioTest, TableValues) {
+  const auto& specs = scenarioSpecs();
+  ASSERT_EQ(specs.size(), 7u);
+  const ScenarioSpec* u = findScenario("university");
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->size, 192.0);
+  EXPECT_EQ(u->walls, 400);
+  EXPECT_EQ(u->iterations, 160000);
+  EXPECT_EQ(findScenario("building")->walls, 41);
+  EXPECT_EQ(findScenario("office")->walls, 42);
+  EXPECT_EQ(findScenario("warehouse")->walls, 28);
+  EXPECT_EQ(findScenario("nowhere"), nullptr);
+}
+
+TEST(ScenarioTest, BadRequestsAreErrors) {
+  EXPECT_FALSE(generateScenario("nowhere", 1, 4));
+  EXPECT_FALSE(generateScenario("office", 1, 0));
+  EXPECT_TRUE(generateScenario("office", 1, 1));
+  EXPECT_FALSE(generateScenario("office", 1, 9));
+}
+
+TEST(ScenarioTest, ReachableSeesAClosedWall) {
+  core::WallMap m(core::Box{{0, 0}, {10, 10}});
+  ASSERT_TRUE(m.addWall({{5, 0}, {5, 10}}));
+  EXPECT_FALSE(reachable(m, {2, 5}, {8, 5}, 0.3));
+  core::WallMap open(core::Box{{0, 0}, {10, 10}});
+  ASSERT_TRUE(open.addWall({{5, 0}, {5, 8}}));
+  EXPECT_TRUE(reachable(open, {2, 5}, {8, 5}, 0.3));
+  EXPECT_FALSE(reachable(open, {2, 5}, {8, 5}, 1.2));  // the 2 m gap is too narrow for 2.4 m
+}
+
+}  // namespace
+}  // namespace pecman::sim

@@ -1,0 +1,106 @@
+// The multi-agent trial loop: deterministic per seed, no wall collisions,
+// every agent arrives, perception modes behave as named, the King layer plugs in.
+#include <gtest/gtest.h>
+
+#include "tools/sim/result_json.hpp"
+#include "tools/sim/scenario.hpp"
+#include "tools/sim/simulation.hpp"
+#include "tools/sim/world_options.hpp"
+
+namespace pecman::sim {
+namespace {
+
+TrialResult runTrial(const std::string& name, std::uint64_t seed, bool shared,
+                     planner::Strategy strategy, bool king = true, int pedestrians = 30) {
+  tools::WorldOptions w;
+  w.scenario = name;
+  w.seed = seed;
+  w.king = king;
+  w.config.seed = seed;
+  w.config.shared = shared;
+  w.config.strategy = strategy;
+  w.config.pedestrians = pedestrians;
+  Simulation sim(tools::buildScenario(w), w.config);
+  const auto layer = tools::makeCorridorLayer(w);
+  sim.setCorridorLayer(layer.get());
+  return sim.run();
+}
+
+TEST(SimulationTest, SameSeedBitIdenticalResult) {
+  const auto a = runTrial("office", 3, true, planner::Strategy::kLazyEager);
+  const auto b = runTrial("office", 3, true, planner::Strategy::kLazyEager);
+  EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
+  const auto c = runTrial("office", 4, true, planner::Strategy::kLazyEager);
+  EXPECT_NE(toJson(a, false).dump(), toJson(c, false).dump());
+}
+
+struct Case {
+  const char* scenario;
+  bool shared;
+  planner::Strategy strategy;
+};
+
+class SimulationCaseTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SimulationCaseTest, EveryAgentArrivesWithoutWallCollisions) {
+  const Case c = GetParam();
+  for (std::uint64_t seed : {1u, 2u}) {
+    const TrialResult r = runTrial(c.scenario, seed, c.shared, c.strategy);
+    EXPECT_TRUE(r.success) << c.scenario << " seed " << seed;
+    EXPECT_EQ(r.collisions, 0) << c.scenario << " seed " << seed;
+    ASSERT_EQ(r.agents.size(), 4u);
+    double slowest = 0.0;
+    for (const AgentResult& a : r.agents) {
+      EXPECT_TRUE(a.reached);
+      EXPECT_GT(a.distance_m, 10.0);  // cross mode: corner to corner of a 32 m map
+      slowest = std::max(slowest, a.time_s);
+      if (c.shared) {
+        EXPECT_GT(a.walls_received, 0) << "shared perception delivers teammates' walls";
+      } else {
+        EXPECT_EQ(a.walls_received, 0) << "independent agents receive nothing";
+      }
+      EXPECT_GT(a.walls_discovered, 0);
+    }
+    EXPECT_DOUBLE_EQ(r.team_time_s, slowest);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SmallMaps, SimulationCaseTest,
+    ::testing::Values(Case{"building", true, planner::Strategy::kLazyEager},
+                      Case{"building", false, planner::Strategy::kLazyEager},
+                      Case{"office", true, planner::Strategy::kSwift},
+                      Case{"warehouse", false, planner::Strategy::kSwift},
+                      Case{"warehouse", true, planner::Strategy::kEager},
+                      Case{"office", true, planner::Strategy::kFullRebuild}));
+
+TEST(SimulationTest, WithoutPedestriansThereAreNoPedestrianContacts) {
+  const TrialResult r = runTrial("building", 5, true, planner::Strategy::kLazyEager, true, 0);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.ped_collisions, 0);
+}
+
+TEST(SimulationTest, KingLayerOffStillRunsTheLoop) {
+  const TrialResult r = runTrial("office", 2, true, planner::Strategy::kLazyEager, false);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.steps, 0);
+}
+
+TEST(SimulationTest, StepByStepMatchesRun) {
+  tools::WorldOptions w;
+  w.scenario = "office";
+  w.seed = 9;
+  w.config.seed = 9;
+  Simulation a(tools::buildScenario(w), w.config);
+  const auto la = tools::makeCorridorLayer(w);
+  a.setCorridorLayer(la.get());
+  int steps = 0;
+  while (a.step()) ++steps;
+  EXPECT_TRUE(a.finished());
+  const TrialResult ra = a.result();
+  EXPECT_EQ(toJson(ra, false).dump(), toJson(runTrial("office", 9, true, planner::Strategy::kLazyEager), false).dump());
+  EXPECT_GE(ra.steps, steps);
+}
+
+}  // namespace
+}  // namespace pecman::sim

@@ -1,0 +1,187 @@
+#include "tools/sim/campaign/trial_table.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <tuple>
+
+namespace pecman::sim::campaign {
+namespace {
+
+std::string num(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  return std::string(buf, r.ptr);
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+template <class T>
+bool parseNum(const std::string& s, T& out) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// Notes must not break the CSV.
+std::string clean(std::string s) {
+  for (char& c : s) {
+    if (c == ',' || c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string TrialKey::id() const {
+  return scenario + "/" + std::to_string(seed) + "/" + strategy + "/" + mode;
+}
+
+bool TrialKey::operator<(const TrialKey& o) const {
+  return std::tie(scenario, seed, strategy, mode) < std::tie(o.scenario, o.seed, o.strategy, o.mode);
+}
+
+const std::string& csvHeader() {
+  static const std::string h =
+      "scenario,seed,agents,strategy,mode,status,success,team_time_s,agent_time_s,rebuilds,"
+      "replans,replan_ms,collisions,ped_collisions,robot_collisions,steps,walls_discovered,"
+      "walls_received,wall_ms,note";
+  return h;
+}
+
+std::string toCsv(const TrialRow& r) {
+  std::string times;
+  for (std::size_t i = 0; i < r.agent_time_s.size(); ++i) {
+    if (i) times += ';';
+    times += num(r.agent_time_s[i]);
+  }
+  std::ostringstream os;
+  os << r.key.scenario << ',' << r.key.seed << ',' << r.agents << ',' << r.key.strategy << ','
+     << r.key.mode << ',' << r.status << ',' << (r.success ? 1 : 0) << ',' << num(r.team_time_s)
+     << ',' << times << ',' << r.rebuilds << ',' << r.replans << ',' << num(r.replan_ms) << ','
+     << r.collisions << ',' << r.ped_collisions << ',' << r.robot_collisions << ',' << r.steps
+     << ',' << r.walls_discovered << ',' << r.walls_received << ',' << num(r.wall_ms) << ','
+     << clean(r.note);
+  return os.str();
+}
+
+core::Result<TrialRow> parseCsv(const std::string& line) {
+  const auto f = splitCsv(line);
+  if (f.size() != 20) {
+    return core::makeError("expected 20 columns, got " + std::to_string(f.size()));
+  }
+  TrialRow r;
+  auto bad = [&](const char* col) { return core::makeError(std::string("bad value in column ") + col); };
+  r.key.scenario = f[0];
+  if (!parseNum(f[1], r.key.seed)) return bad("seed");
+  if (!parseNum(f[2], r.agents)) return bad("agents");
+  r.key.strategy = f[3];
+  r.key.mode = f[4];
+  r.status = f[5];
+  if (f[6] != "0" && f[6] != "1") return bad("success");
+  r.success = f[6] == "1";
+  if (!parseNum(f[7], r.team_time_s)) return bad("team_time_s");
+  if (!f[8].empty()) {
+    std::size_t start = 0;
+    while (start <= f[8].size()) {
+      const auto semi = f[8].find(';', start);
+      double v = 0.0;
+      if (!parseNum(f[8].substr(start, semi == std::string::npos ? std::string::npos : semi - start), v)) {
+        return bad("agent_time_s");
+      }
+      r.agent_time_s.push_back(v);
+      if (semi == std::string::npos) break;
+      start = semi + 1;
+    }
+  }
+  if (!parseNum(f[9], r.rebuilds)) return bad("rebuilds");
+  if (!parseNum(f[10], r.replans)) return bad("replans");
+  if (!parseNum(f[11], r.replan_ms)) return bad("replan_ms");
+  if (!parseNum(f[12], r.collisions)) return bad("collisions");
+  if (!parseNum(f[13], r.ped_collisions)) return bad("ped_collisions");
+  if (!parseNum(f[14], r.robot_collisions)) return bad("robot_collisions");
+  if (!parseNum(f[15], r.steps)) return bad("steps");
+  if (!parseNum(f[16], r.walls_discovered)) return bad("walls_discovered");
+  if (!parseNum(f[17], r.walls_received)) return bad("walls_received");
+  if (!parseNum(f[18], r.wall_ms)) return bad("wall_ms");
+  r.note = f[19];
+  return r;
+}
+
+core::Result<std::vector<TrialRow>> readCsv(const std::string& path, bool* dropped_partial) {
+  if (dropped_partial) *dropped_partial = false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return core::makeError(path + ": cannot open");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  std::vector<TrialRow> rows;
+  std::size_t pos = 0, line_no = 0;
+  while (pos < text.size()) {
+    const auto nl = text.find('\n', pos);
+    ++line_no;
+    if (nl == std::string::npos) {  // interrupted write: no newline
+      if (dropped_partial) *dropped_partial = true;
+      break;
+    }
+    const std::string line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    if (line_no == 1) {
+      if (line != csvHeader()) return core::makeError(path + ":1: not a trials.csv header");
+      continue;
+    }
+    if (line.empty()) continue;
+    auto r = parseCsv(line);
+    if (!r) return core::makeError(path + ":" + std::to_string(line_no) + ": " + r.error().message);
+    rows.push_back(std::move(r).value());
+  }
+  return rows;
+}
+
+std::vector<TrialKey> enumerateTrials(const std::vector<std::string>& scenarios, int trials,
+                                      std::uint64_t first_seed,
+                                      const std::vector<std::string>& strategies,
+                                      const std::vector<std::string>& modes) {
+  std::vector<TrialKey> out;
+  for (const std::string& sc : scenarios) {
+    for (int t = 0; t < trials; ++t) {
+      for (const std::string& st : strategies) {
+        for (const std::string& m : modes) out.push_back({sc, first_seed + static_cast<std::uint64_t>(t), st, m});
+      }
+    }
+  }
+  return out;
+}
+
+core::Result<Shard> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  if (slash == std::string::npos || !parseNum(text.substr(0, slash), s.index) ||
+      !parseNum(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 0 || s.index >= s.count) {
+    return core::makeError("--shard expects i/n with 0 <= i < n, got '" + text + "'");
+  }
+  return s;
+}
+
+std::vector<TrialKey> shardOf(const std::vector<TrialKey>& all, Shard s) {
+  std::vector<TrialKey> out;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(s.count)) == s.index) out.push_back(all[i]);
+  }
+  return out;
+}
+
+}  // namespace pecman::sim::campaign

@@ -1,0 +1,77 @@
+// The campaign's trial table: which trials exist, and one CSV row per trial.
+//
+// A trial is identified by (scenario, seed, strategy, mode). Its results
+// depend only on that key (and the fixed options), never on --jobs, sharding
+// or the order trials run in: the world (floor plan, starts, pedestrians) is
+// drawn from (scenario, seed), so every strategy/mode pair sees the same
+// world, and the planners' sampling from the same seed.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shared/core/result.hpp"
+
+namespace pecman::sim::campaign {
+
+struct TrialKey {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string strategy;
+  std::string mode;
+  std::string id() const;  ///< "scenario/seed/strategy/mode"
+  bool operator<(const TrialKey& o) const;
+  bool operator==(const TrialKey& o) const = default;
+};
+
+/// One CSV row. `status` is ok, crash, timeout or error; only ok rows carry
+/// simulation results (the others keep zeros and a reason in `note`).
+struct TrialRow {
+  TrialKey key;
+  int agents = 0;
+  std::string status = "ok";
+  bool success = false;
+  double team_time_s = 0.0;
+  std::vector<double> agent_time_s;
+  int rebuilds = 0;
+  int replans = 0;
+  double replan_ms = 0.0;     ///< clock-measured (0 with --no-timing)
+  int collisions = 0;         ///< wall collisions
+  int ped_collisions = 0;
+  int robot_collisions = 0;
+  int steps = 0;
+  int walls_discovered = 0;
+  int walls_received = 0;
+  double wall_ms = 0.0;       ///< clock-measured (0 with --no-timing)
+  std::string note;
+};
+
+/// The CSV header line (no newline).
+const std::string& csvHeader();
+/// One row as a CSV line (no newline). Doubles are written exactly
+/// (round-trip precision), lists as ';'-separated values.
+std::string toCsv(const TrialRow& r);
+/// Parses one line; errors name the column.
+core::Result<TrialRow> parseCsv(const std::string& line);
+/// Reads a trials.csv. A last line without a newline (an interrupted write)
+/// is dropped and reported through `dropped_partial`.
+core::Result<std::vector<TrialRow>> readCsv(const std::string& path, bool* dropped_partial = nullptr);
+
+/// All trials of a campaign in its fixed global order: scenarios (in the
+/// order given) x seeds first..first+trials-1 x strategies x modes.
+std::vector<TrialKey> enumerateTrials(const std::vector<std::string>& scenarios, int trials,
+                                      std::uint64_t first_seed,
+                                      const std::vector<std::string>& strategies,
+                                      const std::vector<std::string>& modes);
+
+/// --shard i/n: the trials whose global index is i mod n.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+core::Result<Shard> parseShard(const std::string& text);
+std::vector<TrialKey> shardOf(const std::vector<TrialKey>& all, Shard s);
+
+}  // namespace pecman::sim::campaign

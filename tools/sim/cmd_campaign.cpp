@@ -1,0 +1,244 @@
+// pecman-sim campaign / campaign-merge: the paper's Monte-Carlo campaign.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "tools/sim/campaign/progress.hpp"
+#include "tools/sim/campaign/summary.hpp"
+#include "tools/sim/campaign/trial_runner.hpp"
+#include "tools/sim/campaign/worker_pool.hpp"
+#include "tools/sim/cli_args.hpp"
+#include "tools/sim/commands.hpp"
+
+namespace pecman::tools {
+namespace {
+
+namespace cp = sim::campaign;
+
+constexpr const char* kHelp = R"(usage: pecman-sim campaign --scenarios all|NAME,... --trials N --out DIR
+          [--strategies lazy-eager,swift] [--modes shared,independent] [--jobs J]
+          [--shard i/n] [--resume] [--agents 4] [--pedestrians 30] [--seed-base 1]
+          [--trial-timeout S] [--time-limit S] [--king on|off] [--no-timing] [--no-plots]
+       pecman-sim campaign-merge --out DIR IN_DIR... [--no-plots]
+
+Runs every (scenario, seed, strategy, mode) combination in worker processes
+(--jobs, default: the number of CPUs) and appends one row per trial to
+DIR/trials.csv as it finishes; a crash or timeout in one trial is recorded and
+the campaign goes on. --resume skips trials already in DIR/trials.csv.
+--shard i/n runs every n-th trial (a Slurm array task); campaign-merge joins
+shard directories. At the end: DIR/summary.json, DIR/REPORT.md and the
+figures DIR/fig3_strategies.png and DIR/fig4_perception.png.
+Results depend only on each trial's key, never on --jobs or sharding.
+)";
+
+std::string machine() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) {
+    if (i) s.push_back(' ');
+    s.append(argv[i]);
+  }
+  return s;
+}
+
+std::vector<std::string> scenarioList(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const std::string& n : names) {
+    if (n == "all") {
+      for (const auto& spec : sim::scenarioSpecs()) out.push_back(spec.name);
+    } else if (!sim::findScenario(n)) {
+      throw CliError("--scenarios: unknown scenario '" + n + "'");
+    } else {
+      out.push_back(n);
+    }
+  }
+  return out;
+}
+
+void finishOutputs(const std::string& dir, const cp::RunInfo& info, bool plots) {
+  auto rows = cp::readCsv(dir + "/trials.csv");
+  if (!rows) throw std::runtime_error(rows.error().message);
+  for (const std::string& p : cp::writeOutputs(dir, *rows, info, plots)) {
+    std::fprintf(stderr, "pecman-sim campaign: %s\n", p.c_str());
+  }
+}
+
+}  // namespace
+
+int cmdCampaign(int argc, char** argv) {
+  CliArgs a(argc, argv, 2);
+  if (a.flag("--help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const auto scenarios = scenarioList(a.list("--scenarios", {"all"}));
+  const auto trials = a.integer("--trials", 1, 1'000'000);
+  if (!trials) throw CliError("missing required option --trials N");
+  const auto strategies = a.list("--strategies", {"lazy-eager", "swift"});
+  for (const auto& s : strategies) {
+    if (auto p = planner::parseStrategy(s); !p) throw CliError("--strategies: " + p.error().message);
+  }
+  const auto modes = a.list("--modes", {"shared", "independent"});
+  for (const auto& m : modes) {
+    if (m != "shared" && m != "independent") throw CliError("--modes: expected shared or independent, got '" + m + "'");
+  }
+  const int jobs = static_cast<int>(a.integer("--jobs", std::max(1u, std::thread::hardware_concurrency()), 1, 512));
+  const std::string out = a.requiredText("--out");
+  cp::Shard shard;
+  if (auto s = a.text("--shard")) {
+    auto parsed = cp::parseShard(*s);
+    if (!parsed) throw CliError(parsed.error().message);
+    shard = *parsed;
+  }
+  const bool resume = a.flag("--resume");
+  const bool timing = !a.flag("--no-timing");
+  const bool plots = !a.flag("--no-plots");
+  const auto seed_base = static_cast<std::uint64_t>(a.integer("--seed-base", 1, 0, 1'000'000'000'000LL));
+  const double trial_timeout = a.number("--trial-timeout", 3600.0);
+  // The world options every trial shares (the key fills in the rest).
+  WorldOptions base;
+  base.agents = static_cast<int>(a.integer("--agents", 4, 1, 4));
+  base.config.pedestrians = static_cast<int>(a.integer("--pedestrians", 30, 0, 10000));
+  base.config.time_limit = a.number("--time-limit", base.config.time_limit);
+  const std::string king = a.text("--king", "on");
+  if (king != "on" && king != "off") throw CliError("--king expects on or off");
+  base.king = king == "on";
+  a.finish();
+  if (!(trial_timeout > 0)) throw CliError("--trial-timeout must be > 0 s");
+
+  std::filesystem::create_directories(out);
+  const std::string csv = out + "/trials.csv";
+  auto keys = cp::shardOf(cp::enumerateTrials(scenarios, static_cast<int>(*trials), seed_base, strategies, modes), shard);
+  // The options every row depends on; a resume with other options would mix
+  // incomparable trials in one table.
+  const std::string settings = "agents=" + std::to_string(base.agents) +
+                               " pedestrians=" + std::to_string(base.config.pedestrians) +
+                               " time-limit=" + std::to_string(base.config.time_limit) +
+                               " king=" + king + " timing=" + (timing ? "on" : "off");
+  const std::string settings_file = out + "/campaign.settings";
+  std::set<std::string> have;
+  if (std::filesystem::exists(csv)) {
+    if (!resume) throw CliError(csv + " exists: add --resume to continue it, or choose another --out");
+    std::ifstream sf(settings_file);
+    std::string old_settings;
+    std::getline(sf, old_settings);
+    if (sf && old_settings != settings) {
+      throw CliError("--resume: " + csv + " was made with " + old_settings + ", not " + settings);
+    }
+    bool partial = false;
+    auto rows = cp::readCsv(csv, &partial);
+    if (!rows) throw CliError(rows.error().message);
+    if (partial) {  // drop the interrupted last line
+      std::ofstream f(csv, std::ios::trunc);
+      f << cp::csvHeader() << "\n";
+      for (const auto& r : *rows) f << cp::toCsv(r) << "\n";
+      std::fprintf(stderr, "pecman-sim campaign: dropped an incomplete last line of %s\n", csv.c_str());
+    }
+    for (const auto& r : *rows) have.insert(r.key.id());
+    std::vector<cp::TrialKey> todo;
+    for (const auto& k : keys) {
+      if (!have.count(k.id())) todo.push_back(k);
+    }
+    std::fprintf(stderr, "pecman-sim campaign: resuming, %zu of %zu trials already done\n",
+                 keys.size() - todo.size(), keys.size());
+    keys.swap(todo);
+  } else {
+    std::ofstream f(csv);
+    f << cp::csvHeader() << "\n";
+  }
+  std::ofstream(settings_file, std::ios::trunc) << settings << "\n";
+  std::FILE* f = std::fopen(csv.c_str(), "a");
+  if (!f) throw std::runtime_error("cannot append to " + csv);
+  const auto start = std::chrono::steady_clock::now();
+  std::map<std::string, int> counts;
+  std::size_t done = 0;
+  cp::Progress progress(keys.size(), stderr);
+  auto extra = [&] {
+    return "ok " + std::to_string(counts["ok"]) + ", crash " + std::to_string(counts["crash"]) +
+           ", timeout " + std::to_string(counts["timeout"]) + ", error " + std::to_string(counts["error"]);
+  };
+  const bool completed = cp::runTrials(
+      keys, [&](const cp::TrialKey& k) { return cp::runCampaignTrial(k, base, timing); },
+      [&](const cp::TrialRow& row) {
+        std::fputs((cp::toCsv(row) + "\n").c_str(), f);
+        std::fflush(f);
+        ++counts[row.status];
+        progress.update(++done, extra());
+        return true;
+      },
+      cp::PoolOptions{jobs, trial_timeout});
+  progress.finish(done, extra());
+  ::fsync(::fileno(f));
+  std::fclose(f);
+  cp::RunInfo info;
+  info.wall_clock_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.jobs = jobs;
+  info.command = commandLine(argc, argv);
+  info.machine = machine();
+  finishOutputs(out, info, plots);
+  std::printf("campaign: %zu trials run (%s) in %s -> %s/\n", done, extra().c_str(),
+              cp::formatDuration(info.wall_clock_s).c_str(), out.c_str());
+  return completed ? 0 : 130;
+}
+
+int cmdCampaignMerge(int argc, char** argv) {
+  std::string out;
+  std::vector<std::string> inputs;
+  bool plots = true;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (arg == "--no-plots") {
+      plots = false;
+    } else if (arg == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (arg.rfind("--", 0) == 0) {
+      throw CliError("unknown option " + arg);
+    } else {
+      inputs.push_back(arg);
+    }
+  }
+  if (out.empty()) throw CliError("missing required option --out DIR");
+  if (inputs.empty()) throw CliError("give at least one input directory");
+  std::map<std::string, cp::TrialRow> merged;
+  for (const std::string& in : inputs) {
+    auto rows = cp::readCsv(in + "/trials.csv");
+    if (!rows) throw CliError(rows.error().message);
+    for (auto& r : *rows) merged.emplace(r.key.id(), std::move(r));
+  }
+  std::filesystem::create_directories(out);
+  std::vector<cp::TrialRow> sorted;
+  for (auto& [id, r] : merged) sorted.push_back(std::move(r));
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.key < y.key; });
+  {
+    std::ofstream f(out + "/trials.csv");
+    f << cp::csvHeader() << "\n";
+    for (const auto& r : sorted) f << cp::toCsv(r) << "\n";
+  }
+  cp::RunInfo info;
+  info.command = commandLine(argc, argv);
+  finishOutputs(out, info, plots);
+  std::printf("campaign-merge: %zu trials from %zu directories -> %s/\n", sorted.size(), inputs.size(), out.c_str());
+  return 0;
+}
+
+}  // namespace pecman::tools
