@@ -18,6 +18,11 @@ pecman_add_library(world_node
 
 add_executable(pecman-world main.cpp)
 target_link_libraries(pecman-world PRIVATE pecman::world_node pecman::cli pecman::warnings)
+# Under TSan, the suppressions for the uninstrumented libddsc (only reports
+# with a libddsc frame; races in our code still show).
+if(PECMAN_SANITIZE MATCHES "thread")
+  target_sources(pecman-world PRIVATE ${PECMAN_DDS_TSAN_SUPPRESSIONS_SOURCE})
+endif()
 
 # pecman-world-probe: subscribes to a world's topics and prints rates, frames
 # and QoS (debugging and the CPU measurements in docs/WORLD.md).

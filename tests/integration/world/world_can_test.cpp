@@ -108,6 +108,7 @@ void motorSimMovesTheWorldRobot(can::Profile profile) {
   auto pose = dds::Reader<msg::idl::PoseStamped>::create(*pp, "/robot1/tracked_pose", dds::qos::defaults());
   ASSERT_TRUE(pose.ok());
 
+  ASSERT_FALSE(foreignWriter(*pose)) << "another process publishes /robot1/tracked_pose on test domain " << domain;
   const std::string dir = makeTempDir(pname);
   const std::string bus_spec = "unix:" + dir + "/bus";
   Child motor({PECMAN_MOTOR_SIM_BIN, "--bus", bus_spec, "--profile", pname}, dir + "/motor.log");

@@ -69,15 +69,6 @@ dds::Reader<T> reader(const dds::Participant& pp, const std::string& topic, cons
   return std::move(*r);
 }
 
-void sendFor(const dds::Writer<msg::idl::Twist>& w, core::Twist2 t, int ticks) {
-  Ticker tick(100ms);
-  const auto s = msg::toTwistMsg(t);
-  for (int k = 0; k < ticks; ++k) {
-    ASSERT_TRUE(w.write(*s).ok());
-    tick.wait();
-  }
-}
-
 // True if a cell within r of p (grid frame) is occupied.
 bool occupiedNear(const core::OccupancyGrid& g, Vec2 p, double r) {
   for (std::uint32_t y = 0; y < g.height; ++y) {
@@ -100,6 +91,7 @@ TEST(WorldCmdVel, RobotsMoveAndPublishScansAndMapsInTheirFrames) {
   auto cmd1 = dds::Writer<msg::idl::Twist>::create(pp, "/robot1/cmd_vel", dds::qos::defaults());
   auto cmd2 = dds::Writer<msg::idl::Twist>::create(pp, "/robot2/cmd_vel", dds::qos::defaults());
   ASSERT_TRUE(cmd1.ok() && cmd2.ok());
+  ASSERT_FALSE(foreignWriter(pose1)) << "another process publishes /robot1/tracked_pose on test domain " << domain;
   const std::string dir = makeTempDir("cmdvel");
   Child world({PECMAN_WORLD_BIN, "--config", config(dir, kStart1), "--domain", domain}, dir + "/world.log");
   ASSERT_TRUE(world.started());
@@ -137,29 +129,50 @@ TEST(WorldCmdVel, RobotsMoveAndPublishScansAndMapsInTheirFrames) {
   EXPECT_TRUE(std::isinf(scan->value.ranges[180]));  // ahead: 17 m to x = 20, beyond range
   EXPECT_NEAR(scan->value.ranges[270], 7.0, 0.05);  // left: wall y = 10
 
-  // Drive: robot1 0.5 m/s ahead for 2 s, robot2 turns at 0.5 rad/s; then stop.
+  // Drive: robot1 0.5 m/s ahead, robot2 turns at 0.5 rad/s, for 3 s; then
+  // stop. The first commands may be lost while the world's reader is still
+  // discovering our writer (volatile QoS), so the speeds are measured from
+  // the stamped poses during the motion, and the end state after it.
+  std::vector<std::pair<double, PoseSample>> track1, track2;  // (stamp [s], pose)
+  const auto stamped = [](const msg::idl::PoseStamped& m) {
+    return std::pair{m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec, copyPose(m)};
+  };
   {
     Ticker tick(100ms);
     const auto a = msg::toTwistMsg({0.5, 0.0});
     const auto b = msg::toTwistMsg({0.0, 0.5});
-    for (int k = 0; k < 20; ++k) {
+    for (int k = 0; k < 30; ++k) {
       ASSERT_TRUE(cmd1->write(*a).ok());
       ASSERT_TRUE(cmd2->write(*b).ok());
       tick.wait();
+      [[maybe_unused]] auto n1 = pose1.take([&](const auto& m, const dds::SampleInfo&) { track1.push_back(stamped(m)); });
+      [[maybe_unused]] auto n2 = pose2.take([&](const auto& m, const dds::SampleInfo&) { track2.push_back(stamped(m)); });
     }
     ASSERT_TRUE(cmd1->write(*msg::toTwistMsg({0.0, 0.0})).ok());
     ASSERT_TRUE(cmd2->write(*msg::toTwistMsg({0.0, 0.0})).ok());
     for (int k = 0; k < 3; ++k) tick.wait();
   }
+  // Speeds over the second half of the drive (the robots move by then).
+  ASSERT_GT(track1.size(), 40u);
+  ASSERT_GT(track2.size(), 40u);
+  const auto& a0 = track1[track1.size() / 2];
+  const auto& a1 = track1.back();
+  EXPECT_NEAR((a1.second.pose.x - a0.second.pose.x) / (a1.first - a0.first), 0.5, 0.05) << world.log();
+  const auto& b0 = track2[track2.size() / 2];
+  const auto& b1 = track2.back();
+  EXPECT_NEAR(core::Pose2::normalizeAngle(b1.second.pose.yaw - b0.second.pose.yaw) / (b1.first - b0.first), 0.5, 0.05);
   const auto q1 = newest(pose1, 5s, copyPose);
   const auto q2 = newest(pose2, 5s, copyPose);
   ASSERT_TRUE(q1 && q2);
-  EXPECT_NEAR(q1->pose.x, 1.0, 0.1) << world.log();
+  EXPECT_GT(q1->pose.x, 0.9);   // ~1.5 m if every command arrived
+  EXPECT_LT(q1->pose.x, 1.6);
   EXPECT_NEAR(q1->pose.y, 0.0, 0.01);
   EXPECT_NEAR(q1->pose.yaw, 0.0, 0.01);
-  EXPECT_NEAR(q2->pose.x, e2.x, 0.01);
+  EXPECT_NEAR(q2->pose.x, e2.x, 0.01);  // turned in place
   EXPECT_NEAR(q2->pose.y, e2.y, 0.01);
-  EXPECT_NEAR(core::Pose2::normalizeAngle(q2->pose.yaw - e2.yaw), 1.0, 0.1);
+  const auto stopped = newest(pose1, 5s, copyPose);  // and it stays where it stopped
+  ASSERT_TRUE(stopped);
+  EXPECT_NEAR(stopped->pose.x, q1->pose.x, 1e-9);
 
   // Map: TL, "<robot>/map", walls where robot1 saw them (world (0, 3) is (-3, 0) in robot1/map).
   auto grid = newest(map1, 5s, [](const msg::idl::OccupancyGrid& m) {
@@ -206,13 +219,27 @@ TEST(WorldCmdVel, WallRefusesMotionRecordedAndCleanShutdownOnSigterm) {
   auto pose1 = reader<msg::idl::PoseStamped>(P.pp, "/robot1/tracked_pose", dds::qos::defaults());
   auto cmd1 = dds::Writer<msg::idl::Twist>::create(P.pp, "/robot1/cmd_vel", dds::qos::defaults());
   ASSERT_TRUE(cmd1.ok());
+  ASSERT_FALSE(foreignWriter(pose1)) << "another process publishes /robot1/tracked_pose on test domain " << domain;
   const std::string dir = makeTempDir("wall");
   const Pose2 start{3.0, 6.0, 0.0};  // 3 m before the inner wall x = 6
   Child world({PECMAN_WORLD_BIN, "--config", config(dir, start), "--domain", domain, "--record", dir + "/rec"},
               dir + "/world.log");
   ASSERT_TRUE(cmd1->waitForReaders(1, 20s).ok()) << world.log();
   ASSERT_TRUE(newest(pose1, 10s, copyPose));
-  sendFor(*cmd1, {1.0, 0.0}, 40);  // 4 s at 1 m/s: would travel 4 m
+  // 1 m/s towards the wall until the robot has stood at it for 1.5 s.
+  {
+    Ticker tick(100ms);
+    const auto go = msg::toTwistMsg({1.0, 0.0});
+    int at_wall = 0;
+    for (int k = 0; k < 100 && at_wall < 15; ++k) {
+      ASSERT_TRUE(cmd1->write(*go).ok());
+      tick.wait();
+      const auto now = newest(pose1, 1s, copyPose);
+      if (now && now->pose.x > 2.45) ++at_wall;
+    }
+    EXPECT_EQ(at_wall, 15) << world.log();
+    ASSERT_TRUE(cmd1->write(*msg::toTwistMsg({0.0, 0.0})).ok());
+  }
   const auto p = newest(pose1, 5s, copyPose);
   ASSERT_TRUE(p);
   // robot1/map = world shifted by (-3, -3): the wall is at x = 3, the robot stops 0.5 m before it.
@@ -237,7 +264,7 @@ TEST(WorldCmdVel, WallRefusesMotionRecordedAndCleanShutdownOnSigterm) {
   EXPECT_GT(r1["wall_blocked_steps"].get<int>(), 100);
   EXPECT_NEAR(r1["distance_m"].get<double>(), 2.5, 0.05);
   EXPECT_EQ(r1["reached_goal"], false);  // the goal (8, 6) lies behind the wall
-  EXPECT_GT(r1["cmd_vel_received"].get<int>(), 30);
+  EXPECT_GT(r1["cmd_vel_received"].get<int>(), 20);
   EXPECT_EQ(summary["exit"], "signal");
   const std::string collisions = readFile(dir + "/rec/collisions.csv");
   EXPECT_NE(collisions.find(",robot1,wall,,5.5"), std::string::npos) << collisions;

@@ -76,6 +76,14 @@ auto newest(const dds::Reader<T>& reader, std::chrono::nanoseconds timeout, Copy
   }
 }
 
+/// True if some other process already writes the reader's topic on this
+/// test domain (someone using a test domain id by hand, without
+/// pecman::dds_testing's lock): waits up to `wait` for a writer.
+template <class T>
+bool foreignWriter(const dds::Reader<T>& reader, std::chrono::milliseconds wait = 500ms) {
+  return reader.waitForWriters(1, wait).ok();
+}
+
 /// The ctest/test domain and environment for a child world process: sets
 /// CYCLONEDDS_URI (loopback) if unset and returns the domain id text.
 std::string childDomain();
