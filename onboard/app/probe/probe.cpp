@@ -183,16 +183,26 @@ void odriveStartup(Probe& p) {
 
 void latency(Probe& p) {
   if (!start(p)) return;
+  // external: from just before the /estop true write; central: from the
+  // last heartbeat written + central_timeout (the deadline, sender side).
+  const bool central = p.opt.latency_source == "central";
+  if (!central && p.opt.latency_source != "external") return p.fail("--latency-source: expected external or central");
   std::vector<double> lat;
   for (int i = 0; i < p.opt.repeat; ++i) {
     const std::size_t m = p.mark();
-    const double t0 = p.now();
-    p.publishEstop(true);
+    double t0 = p.now();
+    if (central) {
+      p.send_hb = false;
+    } else {
+      p.publishEstop(true);
+    }
     if (!p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); }, 1.0 + p.opt.slack)) {
       p.fail(fmt("latency cycle %d: no zero-velocity frame within 1 s", i));
       return;
     }
+    if (central) t0 = p.last_hb_sent + p.cfg.control.supervisor.central_timeout;
     lat.push_back(p.commands[p.firstZeroSince(m)].t - t0);
+    p.send_hb = true;
     p.runFor(0.1);
     p.publishEstop(false);
     if (!p.runUntil([&] { return p.moving(0.1); }, p.cfg.reset_clear_time + 3.0)) {
@@ -202,10 +212,11 @@ void latency(Probe& p) {
   }
   std::sort(lat.begin(), lat.end());
   const auto q = [&](double f) { return lat[std::min(lat.size() - 1, static_cast<std::size_t>(f * static_cast<double>(lat.size())))]; };
-  p.metric("external_estop_p50_s", q(0.5));
-  p.metric("external_estop_p99_s", q(0.99));
-  p.metric("external_estop_max_s", lat.back());
-  p.note(fmt("external e-stop -> zero-velocity frame over %.0f cycles: ", static_cast<double>(lat.size())) +
+  const std::string k = p.opt.latency_source + "_estop_";
+  p.metric(k + "p50_s", q(0.5));
+  p.metric(k + "p99_s", q(0.99));
+  p.metric(k + "max_s", lat.back());
+  p.note(p.opt.latency_source + fmt(" e-stop -> zero-velocity frame over %.0f cycles: ", static_cast<double>(lat.size())) +
          fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", q(0.5) * 1e3, q(0.99) * 1e3, lat.back() * 1e3));
 }
 

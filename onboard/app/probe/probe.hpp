@@ -32,6 +32,7 @@ struct ProbeOptions {
   double slack = 0.1;         ///< [s] allowed beyond each deadline (TCG VMs need more)
   double start_timeout = 30;  ///< [s] until the robot drives (DDS discovery included)
   int repeat = 20;            ///< latency: e-stop/reset cycles
+  std::string latency_source = "external";  ///< latency: external (/estop true) or central (heartbeat stops)
   std::optional<std::uint32_t> domain_id;
   std::string trigger_cmd;    ///< bus-down: shell command that takes the bus down
   std::string recover_cmd;    ///< bus-down: ... and brings it back

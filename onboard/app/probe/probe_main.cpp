@@ -23,6 +23,7 @@ const char* const kUsage =
     "  --slack S          allowed lateness beyond each deadline [s] (default 0.1)\n"
     "  --start-timeout S  until the robot must drive (default 30)\n"
     "  --repeat N         latency: cycles (default 20)\n"
+    "  --latency-source external|central   latency: what triggers (default external)\n"
     "  --domain-id N      DDS domain (default: the config's / ROS_DOMAIN_ID)\n"
     "  --motor-pid PID    motor-lost: the pecman-motor-sim to SIGSTOP / SIGCONT\n"
     "  --trigger-cmd CMD --recover-cmd CMD   bus-down: take the bus down / up\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
       else if (a[i] == "--slack") o.slack = std::stod(val());
       else if (a[i] == "--start-timeout") o.start_timeout = std::stod(val());
       else if (a[i] == "--repeat") o.repeat = std::stoi(val());
+      else if (a[i] == "--latency-source") o.latency_source = val();
       else if (a[i] == "--domain-id") o.domain_id = static_cast<std::uint32_t>(std::stoul(val()));
       else if (a[i] == "--motor-pid") o.motor_pid = std::stoi(val());
       else if (a[i] == "--trigger-cmd") o.trigger_cmd = val();

@@ -76,6 +76,8 @@ class OnboardIntegration : public ::testing::Test {
     auto id = dds::testing::testDomainId();
     ASSERT_TRUE(id.ok()) << id.error().message;
     domain_ = *id;
+    // Children inherit it: loopback only, even when run outside ctest.
+    ::setenv("CYCLONEDDS_URI", dds::testing::loopbackConfigUri().c_str(), 0);
     dir_ = fs::temp_directory_path() / ("pecman-onboard-it-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
