@@ -93,6 +93,8 @@ nlohmann::json trialJson(const sim::corridor::CorridorTrial& t) {
                       {"contact_steps", t.contact_steps},
                       {"wall_collisions", t.wall_collisions},
                       {"min_gap_m", t.min_gap_m},
+                      {"longest_stall_s", t.longest_stall_s},
+                      {"longest_no_arrival_s", t.longest_no_arrival_s},
                       {"reached", t.reached},
                       {"kings", t.kings},
                       {"pushes", t.pushes},
@@ -115,6 +117,7 @@ nlohmann::json aggregate(const std::vector<sim::corridor::CorridorTrial>& ts) {
   const double n = static_cast<double>(ts.size());
   int ok = 0, dead = 0, timeout = 0, coll = 0, with_coll = 0, contacts = 0, walls = 0;
   double min_gap = std::numeric_limits<double>::infinity();
+  double stall = 0.0, no_arrival = 0.0;
   std::vector<double> times;
   for (const auto& t : ts) {
     ok += t.success;
@@ -125,6 +128,8 @@ nlohmann::json aggregate(const std::vector<sim::corridor::CorridorTrial>& ts) {
     contacts += t.robot_contacts;
     walls += t.wall_collisions;
     min_gap = std::min(min_gap, t.min_gap_m);
+    stall = std::max(stall, t.longest_stall_s);
+    no_arrival = std::max(no_arrival, t.longest_no_arrival_s);
     if (t.success) times.push_back(t.time_s);
   }
   std::sort(times.begin(), times.end());
@@ -139,7 +144,9 @@ nlohmann::json aggregate(const std::vector<sim::corridor::CorridorTrial>& ts) {
                       {"trials_with_collisions", with_coll},
                       {"robot_contacts_total", contacts},
                       {"wall_collisions_total", walls},
-                      {"min_gap_m", min_gap}};
+                      {"min_gap_m", min_gap},
+                      {"longest_stall_s", stall},
+                      {"longest_no_arrival_s", no_arrival}};
   if (!times.empty()) {
     double sum = 0.0;
     for (double v : times) sum += v;

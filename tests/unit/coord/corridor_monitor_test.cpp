@@ -62,6 +62,9 @@ TEST(TrialMonitor, SteadyProgressOrAnArrivalIsNotADeadlock) {
   EXPECT_FALSE(m2.deadlocked());
   for (; t < 4.2; t += 0.05) m2.step(t, 0.05, v.views, kNoWalls, v.cmds);
   EXPECT_TRUE(m2.deadlocked());
+  // Arrival at about 1.9 s, nothing after it until the last step (4.15 s).
+  EXPECT_NEAR(out2.longest_stall_s, 2.25, 0.1);
+  EXPECT_DOUBLE_EQ(out2.longest_no_arrival_s, out2.longest_stall_s);
 }
 
 TEST(TrialMonitor, ContactsAreCountedOncePerOnsetWithTheirCommands) {

@@ -43,9 +43,16 @@ void TrialMonitor::trackProgress(double t, std::span<const AgentView> agents) {
       progress = true;
     }
   }
-  if (active != last_active_) progress = true;  // someone arrived (or the first step)
+  if (active != last_active_) {
+    progress = true;  // someone arrived (or the first step)
+    last_arrival_ = t;
+  }
   last_active_ = active;
   if (progress) last_progress_ = t;
+  if (active > 0) {
+    out_.longest_stall_s = std::max(out_.longest_stall_s, t - last_progress_);
+    out_.longest_no_arrival_s = std::max(out_.longest_no_arrival_s, t - last_arrival_);
+  }
   if (active > 0 && t - last_progress_ >= deadlock_s_ - 1e-9) deadlock_ = true;
 }
 

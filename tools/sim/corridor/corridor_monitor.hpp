@@ -51,6 +51,7 @@ class TrialMonitor final : public CorridorLayer {
   std::vector<char> contact_;
   std::vector<core::CoordMode> prev_mode_;
   double last_progress_ = 0.0;
+  double last_arrival_ = 0.0;
   int last_active_ = -1;
   double min_gap_ = std::numeric_limits<double>::infinity();
   bool deadlock_ = false;

@@ -67,6 +67,8 @@ struct CorridorTrial {
   int contact_steps = 0;      ///< pair-steps in contact
   int wall_collisions = 0;    ///< motion steps refused by a wall
   double min_gap_m = 0.0;     ///< smallest centre distance minus radii over the trial
+  double longest_stall_s = 0.0;       ///< longest time without progress (see TrialMonitor)
+  double longest_no_arrival_s = 0.0;  ///< longest time between arrivals (from the start)
   std::vector<Contact> contact_log;  ///< the first kMaxContactLog contact onsets
   static constexpr std::size_t kMaxContactLog = 32;
   std::vector<int> kings;     ///< agent indices in the order they were crowned
