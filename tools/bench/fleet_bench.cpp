@@ -10,8 +10,10 @@
 //   Readers keep what they receive (a planner keeps every wall it applies):
 //   the log retains its entries by design, the queue readers retain their
 //   shared_ptrs, so both sides pay for the same memory. glibc is told not to
-//   hand freed heap back to the kernel between iterations (M_TRIM_THRESHOLD),
-//   so iterations after the first measure the transport, not page faults.
+//   hand freed heap back to the kernel between iterations (M_TRIM_THRESHOLD,
+//   M_MMAP_THRESHOLD), so iterations after the first measure the work, not
+//   page faults (touching fresh memory costs ~170 ms per 16 MB on this VM,
+//   docs/MAPPING.md).
 //   Plus occupancy grid -> walls on a 4000 x 4000 synthetic building (the
 //   server's per-map ingest cost; central/mapping measured it too).
 // Run: build/<dir>/bin/pecman-bench-fleet [--benchmark_filter=...]
@@ -35,6 +37,10 @@ namespace {
 constexpr std::uint64_t kDeltas = 20000;
 
 const bool kMallocTuned = [] {
+  // Fixed thresholds (setting one turns glibc's dynamic adjustment off):
+  // blocks < 32 MiB (a 16 MB grid too) come from the heap, and the heap is
+  // not trimmed, so steady-state iterations reuse memory.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
   return true;
@@ -184,7 +190,7 @@ void BM_GridToWalls4000(benchmark::State& state) {
   }
   state.counters["walls"] = static_cast<double>(walls);
 }
-BENCHMARK(BM_GridToWalls4000)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_GridToWalls4000)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The server's whole per-map step on the same grid: extract through T_i,
 // diff against the robot's and the fleet's known walls, append the delta.
@@ -210,7 +216,7 @@ void BM_FleetIngest4000(benchmark::State& state) {
   }
   state.counters["appended"] = static_cast<double>(appended);
 }
-BENCHMARK(BM_FleetIngest4000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FleetIngest4000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 }  // namespace pecman::fleet
