@@ -1,5 +1,8 @@
 # Fleet server unit tests (label unit). The shutdown test runs the real
 # pecman-central (DDS on loopback, its own domain id) and is quick.
+if(NOT TARGET pecman_fleet_core)
+  return()  # PECMAN_BUILD_CENTRAL=OFF
+endif()
 pecman_add_test(fleet_test
   SOURCES config_test.cpp delta_log_test.cpp frames_test.cpp ingest_test.cpp robot_planner_test.cpp
   DEPS pecman::fleet_core pecman::mapping_testing)
