@@ -212,8 +212,9 @@ void BM_Scaling16Hospital(benchmark::State& state) {
     state.counters["at_goal"] = at_goal;
   }
 }
-// Args: seconds of real time, planner workers (2 = this machine's cores).
-BENCHMARK(BM_Scaling16Hospital)->Args({30, 2})->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+// Args: seconds of real time, planner workers (2 = this machine's cores; 16 =
+// one thread per robot, the server's default).
+BENCHMARK(BM_Scaling16Hospital)->Args({30, 2})->Args({30, 16})->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace pecman::fleet
