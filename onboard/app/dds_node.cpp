@@ -177,8 +177,8 @@ void DdsNode::logStatus(const StatusSnapshot& s) {
   const EStopState& p = last_.estop;
   if (e.active != p.active || e.latched != p.latched || e.reasons != p.reasons) {
     if (e.latched) {
-      log_.warn("E-STOP %s (reasons 0x%03x); zero-velocity frames %.3f ms after the trigger",
-                e.text.data(), e.reasons, s.last_estop_latency * 1e3);
+      log_.warn("E-STOP: %s; zero-velocity frames went out %.3f ms after the trigger",
+                e.text.data(), s.last_estop_latency * 1e3);
     } else {
       log_.info("e-stop state: %s", e.text.data());
     }

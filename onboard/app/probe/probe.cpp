@@ -152,6 +152,49 @@ void driveCurve(Probe& p) {
   if (turned < 0.5) p.fail(fmt("curve: turned only %.2f rad in 3 s", turned));
 }
 
+// King/flee/push layer: HOLD stops without an e-stop (no plan needed),
+// FLEE drives to a target off the path, FOLLOW resumes the plan.
+void coord(Probe& p) {
+  if (!start(p)) return;
+  p.publishCoord(core::CoordMode::kHold);
+  p.send_plan = false;  // not needed while holding: must not trip PLAN_STALE
+  std::size_t m = p.mark();
+  p.runFor(p.cfg.control.supervisor.plan_timeout + 0.8);
+  std::size_t nonzero_late = 0;
+  const double settle = p.commands.empty() ? 0.0 : p.now() - 0.5;  // decelerated by then
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    if (p.commands[i].t > settle && p.commands[i].velocity && p.commands[i].own > 0.01) ++nonzero_late;
+  }
+  if (nonzero_late > 0) p.fail(fmt("coord HOLD: %zu non-zero velocity frames after settling", nonzero_late));
+  if (p.estop.active) p.fail("coord HOLD: e-stop active (HOLD must not need a plan): " + p.estop.text);
+  // FLEE to a point ahead-left (28 deg, no turn in place): a left turn, closer.
+  const core::Pose2 r0 = p.world.pose();
+  const core::Vec2 target = r0.apply(core::Vec2(1.5, 0.8));
+  p.publishCoord(core::CoordMode::kFlee, target, 0.5);
+  m = p.mark();
+  p.runFor(2.5);
+  std::size_t left_turn = 0, moving = 0;
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    const HostCommand& c = p.commands[i];
+    if (!c.velocity || c.left + c.right <= 0.05) continue;
+    ++moving;
+    if (c.right > c.left) ++left_turn;
+  }
+  const double d0 = core::dist(r0.position(), target), d1 = core::dist(p.world.pose().position(), target);
+  p.metric("coord_flee_distance_gain_m", d0 - d1);
+  p.note(fmt("coord FLEE: %zu moving frames, %zu turning left, distance to target %.2f -> %.2f m", moving, left_turn, d0, d1));
+  if (moving < 10 || left_turn < moving / 2) p.fail("coord FLEE: the robot did not drive towards the target on its left");
+  if (!(d1 < d0 - 0.3)) p.fail(fmt("coord FLEE: distance to the target %.2f -> %.2f m", d0, d1));
+  if (p.estop.active) p.fail("coord FLEE: e-stop active: " + p.estop.text);
+  // FOLLOW again with a fresh plan from here.
+  // (the plan first: switching to FOLLOW with a stale plan would trip PLAN_STALE)
+  p.setStraightPlan(100.0);
+  p.send_plan = true;
+  p.runFor(0.3);
+  p.publishCoord(core::CoordMode::kFollow);
+  if (!p.runUntil([&] { return p.moving(0.5); }, 5.0)) p.fail("coord FOLLOW: did not drive the plan again");
+}
+
 void odriveStartup(Probe& p) {
   if (p.cfg.control.motor.profile != can::Profile::kODrive) {
     p.fail("odrive-startup needs can.profile: odrive");
@@ -229,6 +272,7 @@ void runScenario(Probe& p, const std::string& name) {
   if (name == "drive-curve") return driveCurve(p);
   if (name == "odrive-startup") return odriveStartup(p);
   if (name == "latency") return latency(p);
+  if (name == "coord") return coord(p);
   if (!start(p)) return;
   if (name == "central-lost") {
     auto [off, on] = stopAndResume(p.send_hb);
@@ -314,7 +358,7 @@ void runScenario(Probe& p, const std::string& name) {
 const std::vector<std::string>& scenarioNames() {
   static const std::vector<std::string> names = {
       "drive-straight", "drive-curve", "odrive-startup", "central-lost", "plan-stale", "pose-stale",
-      "motor-lost", "bus-down", "external", "scan-zone", "obstacles", "latency"};
+      "motor-lost", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
   return names;
 }
 

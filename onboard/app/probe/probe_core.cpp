@@ -93,6 +93,7 @@ core::Result<void> Probe::init() {
                  writer(w_pose_, *pp_, cfg.topic("tracked_pose"), dds::qos::defaults()),
                  writer(w_hb_, *pp_, cfg.central_heartbeat_topic, dds::qos::heartbeat()),
                  writer(w_estop_, *pp_, cfg.topic("estop"), dds::qos::defaults()),
+                 writer(w_coord_, *pp_, cfg.topic("coord"), dds::qos::coordCommand()),
                  writer(w_scan_, *pp_, cfg.topic("scan"), dds::qos::sensorData()),
                  writer(w_map_, *pp_, cfg.topic("map"), dds::qos::map()),
                  reader(r_estop_, *pp_, cfg.topic("estop_state"), dds::qos::estop()),
@@ -128,6 +129,12 @@ void Probe::setArcPlan(double radius, double angle) {
 }
 
 void Probe::publishEstop(bool active) { (void)w_estop_->write(msg::toBoolMsg(active)); }
+
+void Probe::publishCoord(core::CoordMode mode, const core::Vec2& target, double max_speed) {
+  msg::RobotCommand rc{cfg.robot, core::CoordCommand{mode, target, max_speed, -1}};
+  auto m = msg::toCoordCommandMsg(rc, header(cfg.map_frame));
+  if (m) (void)w_coord_->write(*m);
+}
 
 void Probe::publishMap() {
   auto m = msg::toOccupancyGridMsg(room.grid(), header(cfg.map_frame));

@@ -48,6 +48,8 @@ class Probe {
   bool moving(double hold = 0.5) const;
 
   void publishEstop(bool active);
+  /// /<robot>/coord for this robot (target in the map frame).
+  void publishCoord(core::CoordMode mode, const core::Vec2& target = core::Vec2(0, 0), double max_speed = 0.0);
   void publishMap();
   void setStraightPlan(double length);
   void setArcPlan(double radius, double angle);
@@ -94,6 +96,7 @@ class Probe {
   std::optional<dds::Writer<msg::idl::PoseStamped>> w_pose_;
   std::optional<dds::Writer<msg::idl::Heartbeat>> w_hb_;
   std::optional<dds::Writer<msg::idl::Bool>> w_estop_;
+  std::optional<dds::Writer<msg::idl::CoordCommand>> w_coord_;
   std::optional<dds::Writer<msg::idl::LaserScan>> w_scan_;
   std::optional<dds::Writer<msg::idl::OccupancyGrid>> w_map_;
   std::optional<dds::Reader<msg::idl::EstopState>> r_estop_;

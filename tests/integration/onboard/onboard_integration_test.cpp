@@ -10,11 +10,15 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
@@ -35,7 +39,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+pid_t spawn(const std::vector<std::string>& args, const std::string& log,
+            const std::vector<std::string>& extra_env = {}) {
+  std::vector<char*> envp;
+  for (char** e = environ; *e; ++e) envp.push_back(*e);
+  for (const auto& e : extra_env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -44,7 +53,7 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   return rc == 0 ? pid : -1;
 }
@@ -197,6 +206,8 @@ TEST_F(OnboardIntegration, MotorControllerLost) { EXPECT_TRUE(run("motor-lost").
 TEST_F(OnboardIntegration, BusDown) { EXPECT_TRUE(run("bus-down").ok); }
 TEST_F(OnboardIntegration, ScanPointsInStopZone) { EXPECT_TRUE(run("scan-zone").ok); }
 TEST_F(OnboardIntegration, ObstaclesFromResidualClustering) { EXPECT_TRUE(run("obstacles").ok); }
+TEST_F(OnboardIntegration, CoordHoldFleeFollow) { EXPECT_TRUE(run("coord").ok); }
+
 TEST_F(OnboardIntegration, ODriveStartupSequenceAndDriving) { EXPECT_TRUE(run("odrive-startup", "odrive").ok); }
 TEST_F(OnboardIntegration, ODriveCentralLost) { EXPECT_TRUE(run("central-lost", "odrive").ok); }
 
@@ -204,6 +215,47 @@ TEST_F(OnboardIntegration, RobotOverrideSelectsTopicsAndBus) {
   EXPECT_TRUE(run("drive-straight", "pecman", "robot3").ok);
   EXPECT_TRUE(fs::exists(dir_ / "robot3-can"));
   EXPECT_NE(slurp(dir_ / "onboard.log").find("robot robot3: topics /robot3/"), std::string::npos);
+}
+
+// systemd notify protocol: READY=1 once the control loop ticks, WATCHDOG=1
+// every WATCHDOG_USEC/2 from it, STOPPING=1 on SIGTERM.
+TEST_F(OnboardIntegration, SystemdReadyWatchdogStopping) {
+  const std::string sock = (dir_ / "notify").string();
+  const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", sock.c_str());
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  const std::string cfg = writeConfig("pecman");
+  onboard_ = spawn({PECMAN_ONBOARD_BIN, "--config", cfg}, (dir_ / "onboard.log").string(),
+                   {"NOTIFY_SOCKET=" + sock, "WATCHDOG_USEC=200000"});
+  ASSERT_GT(onboard_, 0);
+  std::vector<std::string> got;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(1500)) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    char buf[256];
+    const ssize_t n = ::recv(fd, buf, sizeof buf - 1, 0);
+    if (n > 0) got.emplace_back(buf, static_cast<std::size_t>(n));
+  }
+  ::kill(onboard_, SIGTERM);
+  EXPECT_EQ(waitExit(onboard_, 5.0), 0);
+  onboard_ = -1;
+  for (int i = 0; i < 10; ++i) {  // STOPPING=1 was sent before the exit
+    char buf[256];
+    const ssize_t n = ::recv(fd, buf, sizeof buf - 1, MSG_DONTWAIT);
+    if (n <= 0) break;
+    got.emplace_back(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got.front(), "READY=1");
+  const auto watchdogs = std::count(got.begin(), got.end(), std::string("WATCHDOG=1"));
+  EXPECT_GE(watchdogs, 5) << "keep-alives every 100 ms for ~1.5 s";
+  EXPECT_EQ(got.back(), "STOPPING=1");
+  std::printf("notifications: %zu (%ld WATCHDOG=1)\n", got.size(), static_cast<long>(watchdogs));
 }
 
 // Measurement, not a check: external e-stop -> zero-velocity frame, 30 cycles.
