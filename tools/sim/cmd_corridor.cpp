@@ -1,12 +1,15 @@
 // pecman-sim corridor: the narrow-corridor stress test (PECMAN Fig. 5,
 // issue 4): Global King sequencing vs the ORCA reactive baseline.
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tools/sim/cli_args.hpp"
@@ -21,7 +24,8 @@ constexpr const char* kHelp =
     R"(usage: pecman-sim corridor --agents N --trials N --policy king|orca|none --seed K --out DIR
                           [--render] [--deadlock-s T] [--time-limit S] [--iterations N]
                           [--flee-radius M] [--push-distance M] [--scatter-step M]
-                          [--orca-tau S] [--orca-tau-obst S] [--orca-margin M] [--quiet]
+                          [--orca-tau S] [--orca-tau-obst S] [--orca-margin M] [--jobs J]
+                          [--quiet]
 
 A 2 m wide, 8 m long corridor between two 8 x 10 m rooms; N agents (2..8)
 enter from both ends, each with a goal in the other room. Trial i uses seed
@@ -29,7 +33,8 @@ K + i (start/goal jitter, planner sampling, King tie draws). A trial fails on
 deadlock: no agent got 0.1 m closer to its goal for T seconds (default 10).
 Writes DIR/summary.json; --render also writes the 8-panel snapshot figure
 (DIR/corridor_<policy>_snapshots.png) and an animation (DIR/corridor_<policy>
-.mp4, or .avi) of the first trial.
+.mp4, or .avi) of the first trial. --jobs J runs J trials at a time (threads;
+the results do not depend on J).
 )";
 
 struct Options {
@@ -39,6 +44,7 @@ struct Options {
   std::string out;
   bool render = false;
   bool quiet = false;
+  int jobs = 1;
 };
 
 Options parse(int argc, char** argv) {
@@ -52,6 +58,7 @@ Options parse(int argc, char** argv) {
   const auto out = a.text("--out");
   o.render = a.flag("--render");
   o.quiet = a.flag("--quiet");
+  o.jobs = static_cast<int>(a.integer("--jobs", 1, 1, 64));
   c.deadlock_s = a.number("--deadlock-s", c.deadlock_s);
   c.sim.time_limit = a.number("--time-limit", 120.0);
   c.spec.iterations = static_cast<int>(a.integer("--iterations", c.spec.iterations, 10, 1'000'000));
@@ -193,6 +200,41 @@ void render(const Options& o, const sim::corridor::CorridorTrial& t) {
   if (!v) std::fprintf(stderr, "pecman-sim corridor: %s\n", v.error().message.c_str());
 }
 
+// Runs the trials, o.jobs at a time; trial i always has seed o.seed + i and
+// lands at index i, so the output does not depend on the number of jobs.
+std::vector<sim::corridor::CorridorTrial> runAll(const Options& o) {
+  std::vector<sim::corridor::CorridorTrial> trials(static_cast<std::size_t>(o.trials));
+  std::atomic<int> next{0};
+  std::mutex print;
+  std::string error;
+  auto worker = [&] {
+    for (int i = next++; i < o.trials; i = next++) {
+      sim::corridor::TrialConfig c = o.cfg;
+      c.seed = o.seed + static_cast<std::uint64_t>(i);
+      c.record = o.render && i == 0;
+      sim::corridor::CorridorTrial t = sim::corridor::runCorridorTrial(c, &core::steadyClock());
+      if (c.record && t.error.empty()) render(o, t);
+      t.frames.clear();
+      std::lock_guard<std::mutex> lock(print);
+      if (!t.error.empty() && error.empty()) error = t.error;
+      if (!o.quiet) {
+        std::printf("trial %d seed %llu: %s  t = %.2f s  collisions %d  kings %zu\n", i,
+                    static_cast<unsigned long long>(t.seed),
+                    t.success ? "ok" : (t.deadlock ? "DEADLOCK" : "timeout"), t.time_s,
+                    t.collisions, t.kings.size());
+        std::fflush(stdout);
+      }
+      trials[static_cast<std::size_t>(i)] = std::move(t);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < std::min(o.jobs, o.trials); ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (!error.empty()) throw std::runtime_error(error);
+  return trials;
+}
+
 }  // namespace
 
 int cmdCorridor(int argc, char** argv) {
@@ -206,24 +248,7 @@ int cmdCorridor(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw CliError("--out: cannot create directory " + o.out + ": " + ec.message());
-  std::vector<sim::corridor::CorridorTrial> trials;
-  for (int i = 0; i < o.trials; ++i) {
-    sim::corridor::TrialConfig c = o.cfg;
-    c.seed = o.seed + static_cast<std::uint64_t>(i);
-    c.record = o.render && i == 0;
-    sim::corridor::CorridorTrial t = sim::corridor::runCorridorTrial(c, &core::steadyClock());
-    if (!t.error.empty()) throw std::runtime_error(t.error);
-    if (c.record) render(o, t);
-    if (!o.quiet) {
-      std::printf("trial %d seed %llu: %s  t = %.2f s  collisions %d  kings %zu\n", i,
-                  static_cast<unsigned long long>(t.seed),
-                  t.success ? "ok" : (t.deadlock ? "DEADLOCK" : "timeout"), t.time_s, t.collisions,
-                  t.kings.size());
-      std::fflush(stdout);
-    }
-    t.frames.clear();
-    trials.push_back(std::move(t));
-  }
+  const std::vector<sim::corridor::CorridorTrial> trials = runAll(o);
   nlohmann::json j;
   j["config"] = configJson(o);
   nlohmann::json list = nlohmann::json::array();
