@@ -134,7 +134,11 @@ class OnboardIntegration : public ::testing::Test {
     auto cfg = app::loadConfig(cfg_path, ov);
     EXPECT_TRUE(cfg.ok()) << (cfg.ok() ? "" : cfg.error().message);
     if (!cfg) return {};
-    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile},
+    // --command-timeout 0.5: a motor simulator starved by a loaded CI host
+    // would otherwise fire its 100 ms command watchdog (an ODrive axis error,
+    // i.e. a motor fault e-stop); the onboard side is what these tests check.
+    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile,
+                  "--command-timeout", "0.5"},
                  (dir_ / "motor_sim.log").string());
     EXPECT_GT(sim_, 0);
     probe::ProbeOptions o;
