@@ -64,6 +64,7 @@ pecman_add_library(msg
 pecman_add_library(dds
   SOURCES dds/error.cpp dds/topic_names.cpp dds/qos.cpp dds/security.cpp
           dds/participant.cpp dds/endpoint.cpp dds/waitset.cpp
+          dds/sample_drop.cpp
   DEPS pecman::msg CycloneDDS::ddsc)
 
 # pecman::dds_testing: unique per-process test domain ids + the loopback config.

@@ -27,6 +27,7 @@
 
 #include "shared/msg/dds/participant.hpp"
 #include "shared/msg/dds/qos.hpp"
+#include "shared/msg/dds/sample_drop.hpp"
 #include "shared/msg/dds/topic_names.hpp"
 #include "shared/msg/sample.hpp"
 
@@ -179,6 +180,7 @@ Result<std::size_t> Reader<T>::take(F&& on_sample, std::size_t max) const {
     detail::LoanGuard guard{ep_.handle(), ptrs, n};
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
+      if (detail::dropReceivedSample(ep_.topicName())) continue;  // fault injection, off by default
       on_sample(*static_cast<const T*>(ptrs[i]), SampleInfo{infos[i].source_timestamp, infos[i].publication_handle});
       ++delivered;
     }
@@ -196,7 +198,9 @@ Result<std::optional<msg::Sample<T>>> Reader<T>::takeOne() const {
     const dds_return_t n = dds_take(ep_.handle(), &ptr, &info, 1, 1);
     if (n < 0) return detail::takeError(ep_, n);
     if (n == 0) return std::optional<msg::Sample<T>>();
-    if (info.valid_data) return std::optional<msg::Sample<T>>(std::move(s));
+    if (info.valid_data && !detail::dropReceivedSample(ep_.topicName())) {
+      return std::optional<msg::Sample<T>>(std::move(s));
+    }
   }
 }
 
