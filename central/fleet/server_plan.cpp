@@ -52,6 +52,15 @@ void FleetServer::runPlanner(const ThreadSpec& spec, std::size_t worker) {
     next = nextSlot(next, period, &stats);
     if (!waitUntil(next)) break;
   }
+  // Exit totals per robot (read by the full-system demo, docs/DEMO.md).
+  for (const Planning& p : robots) {
+    const planner::Planner* pl = p.planner->planner();
+    if (!pl) continue;
+    const planner::Counters& c = pl->counters();
+    log::info(config_.robots[static_cast<std::size_t>(p.robot)].name + ": planner totals: rebuilds " +
+              std::to_string(c.rebuilds) + " (forced " + std::to_string(c.forced_rebuilds) + "), replans " +
+              std::to_string(c.replans) + ", static repairs " + std::to_string(c.static_repairs));
+  }
 }
 
 void FleetServer::planRobot(Planning& p, double t) {

@@ -93,7 +93,8 @@ int Node::run() {
   const auto max_steps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(c_.time.max_catch_up / c_.time.dt)));
   const auto duration_steps = static_cast<std::uint64_t>(std::llround(o_.duration / c_.time.dt));
   const char* why = "signal";
-  sensors(realNowNs());
+  start_realtime_ns_ = realNowNs();
+  sensors(start_realtime_ns_);
   for (bool running = true; running;) {
     epoll_event evs[16];
     const int n = ::epoll_wait(ep_, evs, 16, -1);
@@ -163,6 +164,7 @@ nlohmann::json Node::summary(double wall_s, double cpu_s, const char* why) {
   j["exit"] = why;
   j["sim_time_s"] = world_.time();
   j["wall_time_s"] = wall_s;
+  j["start_realtime_s"] = 1e-9 * static_cast<double>(start_realtime_ns_);
   j["dt"] = c_.time.dt;
   j["steps"] = world_.steps();
   j["skipped_steps"] = skipped_steps_;

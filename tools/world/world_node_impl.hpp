@@ -156,6 +156,7 @@ class Node {
   int ep_ = -1, tfd_ = -1, sfd_ = -1;
   double next_pose_ = 0.0, next_record_ = 0.0;
   std::uint64_t skipped_steps_ = 0, late_wakes_ = 0;
+  std::int64_t start_realtime_ns_ = 0;  // CLOCK_REALTIME at sim time 0 (summary: start_realtime_s)
   std::vector<Contact> contacts_;
 };
 
