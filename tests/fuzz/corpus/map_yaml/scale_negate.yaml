@@ -1,0 +1,8 @@
+image: "floor plan.png"
+resolution: 0.1
+origin: [-1.5, 2.0, 0.3]
+negate: true
+occupied_thresh: 0.9
+free_thresh: 0.1
+mode: scale
+extra_key: [1, 2]
