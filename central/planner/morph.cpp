@@ -376,7 +376,10 @@ bool Planner::hotNodeRepair(Vec2 robot, Vec2 centre, double max_radius) {
   NodeId best_a = kNoNode, best_b = kNoNode;
   std::size_t expansions = 0;
   while (!open.empty()) {
-    const auto [f, u] = open.top();
+    // Not a structured binding: the lambda below captures u, which clang
+    // before 16 refuses for bindings (the fuzz preset builds with clang-14).
+    const double f = open.top().first;
+    const NodeId u = open.top().second;
     open.pop();
     if (f >= best) break;
     const double du = search_dist_[u];
