@@ -152,6 +152,49 @@ void driveCurve(Probe& p) {
   if (turned < 0.5) p.fail(fmt("curve: turned only %.2f rad in 3 s", turned));
 }
 
+// King/flee/push layer: HOLD stops without an e-stop (no plan needed),
+// FLEE drives to a target off the path, FOLLOW resumes the plan.
+void coord(Probe& p) {
+  if (!start(p)) return;
+  p.publishCoord(core::CoordMode::kHold);
+  p.send_plan = false;  // not needed while holding: must not trip PLAN_STALE
+  std::size_t m = p.mark();
+  p.runFor(p.cfg.control.supervisor.plan_timeout + 0.8);
+  std::size_t nonzero_late = 0;
+  const double settle = p.commands.empty() ? 0.0 : p.now() - 0.5;  // decelerated by then
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    if (p.commands[i].t > settle && p.commands[i].velocity && p.commands[i].own > 0.01) ++nonzero_late;
+  }
+  if (nonzero_late > 0) p.fail(fmt("coord HOLD: %zu non-zero velocity frames after settling", nonzero_late));
+  if (p.estop.active) p.fail("coord HOLD: e-stop active (HOLD must not need a plan): " + p.estop.text);
+  // FLEE to a point ahead-left (28 deg, no turn in place): a left turn, closer.
+  const core::Pose2 r0 = p.world.pose();
+  const core::Vec2 target = r0.apply(core::Vec2(1.5, 0.8));
+  p.publishCoord(core::CoordMode::kFlee, target, 0.5);
+  m = p.mark();
+  p.runFor(2.5);
+  std::size_t left_turn = 0, moving = 0;
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    const HostCommand& c = p.commands[i];
+    if (!c.velocity || c.left + c.right <= 0.05) continue;
+    ++moving;
+    if (c.right > c.left) ++left_turn;
+  }
+  const double d0 = core::dist(r0.position(), target), d1 = core::dist(p.world.pose().position(), target);
+  p.metric("coord_flee_distance_gain_m", d0 - d1);
+  p.note(fmt("coord FLEE: %zu moving frames, %zu turning left, distance to target %.2f -> %.2f m", moving, left_turn, d0, d1));
+  if (moving < 10 || left_turn < moving / 2) p.fail("coord FLEE: the robot did not drive towards the target on its left");
+  if (!(d1 < d0 - 0.3)) p.fail(fmt("coord FLEE: distance to the target %.2f -> %.2f m", d0, d1));
+  if (p.estop.active) p.fail("coord FLEE: e-stop active: " + p.estop.text);
+  // FOLLOW again with a fresh plan from here.
+  // (the plan first: switching to FOLLOW with a stale plan would trip PLAN_STALE)
+  p.setStraightPlan(100.0);
+  p.send_plan = true;
+  p.runFor(0.3);
+  p.publishCoord(core::CoordMode::kFollow);
+  if (!p.runUntil([&] { return p.moving(0.5); }, 5.0)) p.fail("coord FOLLOW: did not drive the plan again");
+}
+
 void odriveStartup(Probe& p) {
   if (p.cfg.control.motor.profile != can::Profile::kODrive) {
     p.fail("odrive-startup needs can.profile: odrive");
@@ -183,16 +226,26 @@ void odriveStartup(Probe& p) {
 
 void latency(Probe& p) {
   if (!start(p)) return;
+  // external: from just before the /estop true write; central: from the
+  // last heartbeat written + central_timeout (the deadline, sender side).
+  const bool central = p.opt.latency_source == "central";
+  if (!central && p.opt.latency_source != "external") return p.fail("--latency-source: expected external or central");
   std::vector<double> lat;
   for (int i = 0; i < p.opt.repeat; ++i) {
     const std::size_t m = p.mark();
-    const double t0 = p.now();
-    p.publishEstop(true);
+    double t0 = p.now();
+    if (central) {
+      p.send_hb = false;
+    } else {
+      p.publishEstop(true);
+    }
     if (!p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); }, 1.0 + p.opt.slack)) {
       p.fail(fmt("latency cycle %d: no zero-velocity frame within 1 s", i));
       return;
     }
+    if (central) t0 = p.last_hb_sent + p.cfg.control.supervisor.central_timeout;
     lat.push_back(p.commands[p.firstZeroSince(m)].t - t0);
+    p.send_hb = true;
     p.runFor(0.1);
     p.publishEstop(false);
     if (!p.runUntil([&] { return p.moving(0.1); }, p.cfg.reset_clear_time + 3.0)) {
@@ -202,10 +255,11 @@ void latency(Probe& p) {
   }
   std::sort(lat.begin(), lat.end());
   const auto q = [&](double f) { return lat[std::min(lat.size() - 1, static_cast<std::size_t>(f * static_cast<double>(lat.size())))]; };
-  p.metric("external_estop_p50_s", q(0.5));
-  p.metric("external_estop_p99_s", q(0.99));
-  p.metric("external_estop_max_s", lat.back());
-  p.note(fmt("external e-stop -> zero-velocity frame over %.0f cycles: ", static_cast<double>(lat.size())) +
+  const std::string k = p.opt.latency_source + "_estop_";
+  p.metric(k + "p50_s", q(0.5));
+  p.metric(k + "p99_s", q(0.99));
+  p.metric(k + "max_s", lat.back());
+  p.note(p.opt.latency_source + fmt(" e-stop -> zero-velocity frame over %.0f cycles: ", static_cast<double>(lat.size())) +
          fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", q(0.5) * 1e3, q(0.99) * 1e3, lat.back() * 1e3));
 }
 
@@ -218,6 +272,7 @@ void runScenario(Probe& p, const std::string& name) {
   if (name == "drive-curve") return driveCurve(p);
   if (name == "odrive-startup") return odriveStartup(p);
   if (name == "latency") return latency(p);
+  if (name == "coord") return coord(p);
   if (!start(p)) return;
   if (name == "central-lost") {
     auto [off, on] = stopAndResume(p.send_hb);
@@ -303,7 +358,7 @@ void runScenario(Probe& p, const std::string& name) {
 const std::vector<std::string>& scenarioNames() {
   static const std::vector<std::string> names = {
       "drive-straight", "drive-curve", "odrive-startup", "central-lost", "plan-stale", "pose-stale",
-      "motor-lost", "bus-down", "external", "scan-zone", "obstacles", "latency"};
+      "motor-lost", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
   return names;
 }
 
