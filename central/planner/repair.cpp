@@ -73,19 +73,8 @@ void Planner::scanAllPending(RepairReport& rep) {
 
 void Planner::scanNearPath(const Path& path, RepairReport& rep) {
   const auto size = static_cast<std::uint32_t>(map_.size());
-  if (stamp_.size() < tree_.slotCount()) stamp_.resize(tree_.slotCount(), 0);
-  ++stamp_value_;
-  const double r = params_.swift_radius;
   scratch_.clear();
-  for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
-    const core::Segment seg{path.points[i], path.points[i + 1]};
-    tree_.forBox(inflate(seg, r), [&](NodeId n) {
-      if (stamp_[n] == stamp_value_) return;
-      if (core::pointSegmentDistance(tree_.pos(n), seg) > r) return;
-      stamp_[n] = stamp_value_;
-      scratch_.push_back(n);
-    });
-  }
+  tree_.forNearPolyline(path.points, params_.swift_radius, [&](NodeId n) { scratch_.push_back(n); });
   for (NodeId n : scratch_) {
     if (!tree_.alive(n)) continue;
     const std::uint32_t checked = std::max(global_epoch_, tree_.epoch(n));

@@ -151,6 +151,14 @@ class Tree {
       }
     }
   }
+  /// f(NodeId) exactly once for each live node within r of the polyline
+  /// `pts` (any tree). Cells that lie wholly within r of a segment are taken
+  /// without per-node distance tests and not visited again for later
+  /// segments, so a long path with a wide radius costs about one pass over
+  /// its neighbourhood instead of one pass per segment. Uses the tree's
+  /// scratch marks: not reentrant (f must not call it).
+  template <class F>
+  void forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const;
   /// Nearest live node with tree id `tree_id`, or kNoNode.
   NodeId nearestIn(const Vec2& p, std::int32_t tree_id) const;
   /// Largest edge length currently in the tree is at most this (grows only).
@@ -193,9 +201,55 @@ class Tree {
   int bnx_ = 1, bny_ = 1;
   std::vector<std::uint32_t> block_count_;
   NodeId nearestScan(const Vec2& p, std::int32_t tree_id) const;
+  // Scratch marks of forNearPolyline (cells, nodes), valid when == mark_.
+  mutable std::vector<std::uint32_t> cell_mark_, node_mark_;
+  mutable std::uint32_t mark_ = 0;
   std::size_t live_ = 0;
   double max_edge_ = 0.0;
   std::int32_t last_subtree_id_ = 0;
 };
+
+template <class F>
+void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const {
+  if (cell_mark_.size() != cells_.size()) cell_mark_.assign(cells_.size(), 0);
+  if (node_mark_.size() < nodes_.size()) node_mark_.resize(nodes_.size(), 0);
+  if (++mark_ == 0) {  // wrapped: reset the marks
+    std::fill(cell_mark_.begin(), cell_mark_.end(), 0);
+    std::fill(node_mark_.begin(), node_mark_.end(), 0);
+    mark_ = 1;
+  }
+  const double r2 = r * r;
+  auto take = [&](NodeId id) {
+    if (node_mark_[id] == mark_) return;
+    node_mark_[id] = mark_;
+    f(id);
+  };
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const core::Segment seg{pts[i], pts[i + 1]};
+    const int x0 = cellX(std::min(seg.a.x(), seg.b.x()) - r), x1 = cellX(std::max(seg.a.x(), seg.b.x()) + r);
+    const int y0 = cellY(std::min(seg.a.y(), seg.b.y()) - r), y1 = cellY(std::max(seg.a.y(), seg.b.y()) + r);
+    for (int cy = y0; cy <= y1; ++cy) {
+      for (int cx = x0; cx <= x1; ++cx) {
+        const std::size_t idx = static_cast<std::size_t>(cy) * nx_ + cx;
+        if (cell_mark_[idx] == mark_ || cells_[idx].empty()) continue;
+        const double lx = bounds_.min.x() + cx * cell_, ly = bounds_.min.y() + cy * cell_;
+        // The distance to a segment is convex: its maximum over the cell is
+        // at a corner.
+        const bool whole = core::pointSegmentDistance2(Vec2(lx, ly), seg) <= r2 &&
+                           core::pointSegmentDistance2(Vec2(lx + cell_, ly), seg) <= r2 &&
+                           core::pointSegmentDistance2(Vec2(lx, ly + cell_), seg) <= r2 &&
+                           core::pointSegmentDistance2(Vec2(lx + cell_, ly + cell_), seg) <= r2;
+        if (whole) {
+          cell_mark_[idx] = mark_;
+          for (const Entry& e : cells_[idx]) take(e.id);
+          continue;
+        }
+        for (const Entry& e : cells_[idx]) {
+          if (node_mark_[e.id] != mark_ && core::pointSegmentDistance2(Vec2(e.x, e.y), seg) <= r2) take(e.id);
+        }
+      }
+    }
+  }
+}
 
 }  // namespace pecman::planner

@@ -161,5 +161,37 @@ TEST(Tree, NearestAndNearAgreeWithBruteForce) {
   }
 }
 
+TEST(TreeTest, NearPolylineVisitsEachNodeWithinRadiusOnce) {
+  core::Rng rng(11);
+  for (double cell : {0.5, 1.0, 3.0}) {
+    Tree t(core::Box{{0, 0}, {40, 30}}, cell);
+    std::vector<NodeId> ids;
+    for (int i = 0; i < 3000; ++i) {
+      ids.push_back(t.add(Vec2(rng.uniform(0, 40), rng.uniform(0, 30)), i % 5 ? kMainTree : 2));
+    }
+    for (int i = 0; i < 300; i += 3) t.remove(ids[static_cast<std::size_t>(i)]);
+    for (int q = 0; q < 60; ++q) {
+      std::vector<Vec2> pts;
+      const int n = 1 + static_cast<int>(rng.uniform(0, 12));
+      for (int k = 0; k < n; ++k) pts.emplace_back(rng.uniform(-3, 43), rng.uniform(-3, 33));
+      const double r = rng.uniform(0.2, 10.0);
+      std::set<NodeId> want;
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (k < 300 && k % 3 == 0) continue;  // removed
+        for (std::size_t s = 0; s + 1 < pts.size(); ++s) {
+          if (core::pointSegmentDistance(t.pos(ids[k]), core::Segment{pts[s], pts[s + 1]}) <= r) {
+            want.insert(ids[k]);
+            break;
+          }
+        }
+      }
+      std::vector<NodeId> got;
+      t.forNearPolyline(pts, r, [&](NodeId id) { got.push_back(id); });
+      EXPECT_EQ(got.size(), std::set<NodeId>(got.begin(), got.end()).size()) << "visited twice";
+      EXPECT_EQ(std::set<NodeId>(got.begin(), got.end()), want) << "cell " << cell << " query " << q;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pecman::planner

@@ -28,6 +28,7 @@ TrialRow sampleRow() {
   r.walls_discovered = 44;
   r.walls_received = 130;
   r.wall_ms = 987.125;
+  r.cpu_ms = 455.5;
   r.note = "";
   return r;
 }
@@ -42,6 +43,7 @@ TEST(CampaignTableTest, RowRoundTripsExactly) {
   EXPECT_EQ(back->agent_time_s, r.agent_time_s);
   EXPECT_EQ(back->replan_ms, r.replan_ms);
   EXPECT_EQ(back->wall_ms, r.wall_ms);
+  EXPECT_EQ(back->cpu_ms, r.cpu_ms);
   EXPECT_EQ(back->rebuilds, 12);
   EXPECT_EQ(back->ped_collisions, 7);
   EXPECT_EQ(back->robot_collisions, 1);
@@ -64,7 +66,7 @@ TEST(CampaignTableTest, BadRowsNameTheColumn) {
   std::string line = toCsv(sampleRow());
   auto cut = parseCsv("a,b,c");
   ASSERT_FALSE(cut);
-  EXPECT_NE(cut.error().message.find("20 columns"), std::string::npos);
+  EXPECT_NE(cut.error().message.find("21 columns"), std::string::npos);
   std::string bad_seed = line;
   bad_seed.replace(bad_seed.find(",17,"), 4, ",x7,");
   auto e = parseCsv(bad_seed);

@@ -50,7 +50,7 @@ std::string fmt(double v, int prec = 1) {
 
 std::map<std::string, GroupStats> aggregate(const std::vector<TrialRow>& rows) {
   struct Acc {
-    std::vector<double> team, rebuilds, replans, replan_ms, wall_ms;
+    std::vector<double> team, rebuilds, replans, replan_ms, wall_ms, cpu_ms;
     std::vector<std::vector<double>> per_agent;
     int ok = 0, failed = 0, success = 0, coll = 0, ped = 0, rob = 0;
   };
@@ -74,6 +74,7 @@ std::map<std::string, GroupStats> aggregate(const std::vector<TrialRow>& rows) {
     a.replans.push_back(r.replans);
     a.replan_ms.push_back(r.replan_ms);
     a.wall_ms.push_back(r.wall_ms);
+    a.cpu_ms.push_back(r.cpu_ms);
     a.coll += r.collisions;
     a.ped += r.ped_collisions;
     a.rob += r.robot_collisions;
@@ -93,6 +94,7 @@ std::map<std::string, GroupStats> aggregate(const std::vector<TrialRow>& rows) {
     g.replans_mean = mean(a.replans);
     g.replan_ms_mean = mean(a.replan_ms);
     g.wall_ms_mean = mean(a.wall_ms);
+    g.cpu_ms_mean = mean(a.cpu_ms);
     g.collisions = a.coll;
     g.ped_collisions = a.ped;
     g.robot_collisions = a.rob;
@@ -140,7 +142,7 @@ nlohmann::json summaryJson(const std::vector<TrialRow>& rows, const RunInfo& inf
                       {"ped_collisions", g.ped_collisions},
                       {"robot_collisions", g.robot_collisions},
                       {"replan_ms_mean", g.replan_ms_mean},
-                      {"wall_ms_mean", g.wall_ms_mean}});
+                      {"wall_ms_mean", g.wall_ms_mean}, {"cpu_ms_mean", g.cpu_ms_mean}});
   }
   j["groups"] = groups;
   nlohmann::json paper = nlohmann::json::array();
@@ -204,8 +206,8 @@ std::string reportMarkdown(const nlohmann::json& s) {
        << paper(sc, "rebuilds shared") << " / " << paper(sc, "rebuilds independent") << " |\n";
   }
   os << "\n## Every group\n\n"
-     << "| scenario | strategy | mode | trials | failed | success | median team [s] | mean team [s] | mean rebuilds | mean replans | fairness gap [s] | wall coll. | ped. contacts | robot contacts | mean replan [ms] | mean trial [ms] |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| scenario | strategy | mode | trials | failed | success | median team [s] | mean team [s] | mean rebuilds | mean replans | fairness gap [s] | wall coll. | ped. contacts | robot contacts | mean replan [ms] | mean trial wall [ms] | mean trial CPU [ms] |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : s["groups"]) {
     os << "| " << g["scenario"].get<std::string>() << " | " << g["strategy"].get<std::string>() << " | "
        << g["mode"].get<std::string>() << " | " << g["trials"].get<int>() << " | " << g["failed"].get<int>()
@@ -213,7 +215,8 @@ std::string reportMarkdown(const nlohmann::json& s) {
        << " | " << fmt(g["team_time_mean_s"]) << " | " << fmt(g["rebuilds_mean"], 2) << " | "
        << fmt(g["replans_mean"]) << " | " << fmt(g["fairness_gap_s"]) << " | " << g["collisions"].get<int>()
        << " | " << g["ped_collisions"].get<int>() << " | " << g["robot_collisions"].get<int>() << " | "
-       << fmt(g["replan_ms_mean"]) << " | " << fmt(g["wall_ms_mean"], 0) << " |\n";
+       << fmt(g["replan_ms_mean"]) << " | " << fmt(g["wall_ms_mean"], 0) << " | "
+       << fmt(g["cpu_ms_mean"], 0) << " |\n";
   }
   os << "\nThe paper's figures carry no printed values; the paper columns give the numbers its text\n"
      << "states (hospital and campus rebuilds, university shared vs independent). Contacts count\n"

@@ -26,6 +26,7 @@ struct GroupStats {
   int robot_collisions = 0;
   double replan_ms_mean = 0.0;
   double wall_ms_mean = 0.0;
+  double cpu_ms_mean = 0.0;
 };
 
 /// Keyed by "scenario|strategy|mode".

@@ -1,8 +1,22 @@
 #include "tools/sim/campaign/trial_runner.hpp"
 
+#include <ctime>
+
 namespace pecman::sim::campaign {
+namespace {
+
+// CPU time of this (single-threaded worker) process [ms]. On a loaded
+// machine it is the honest cost of a trial; wall time also counts waiting.
+double processCpuMs() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+}  // namespace
 
 TrialRow runCampaignTrial(const TrialKey& key, const tools::WorldOptions& base, bool timing) {
+  const double cpu0 = timing ? processCpuMs() : 0.0;
   tools::WorldOptions w = base;
   w.scenario = key.scenario;
   w.map_yaml.clear();
@@ -36,6 +50,7 @@ TrialRow runCampaignTrial(const TrialKey& key, const tools::WorldOptions& base, 
   row.robot_collisions = r.robot_collisions;
   row.steps = r.steps;
   row.wall_ms = timing ? r.wall_ms : 0.0;
+  row.cpu_ms = timing ? processCpuMs() - cpu0 : 0.0;
   return row;
 }
 

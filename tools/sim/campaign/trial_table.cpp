@@ -58,7 +58,7 @@ const std::string& csvHeader() {
   static const std::string h =
       "scenario,seed,agents,strategy,mode,status,success,team_time_s,agent_time_s,rebuilds,"
       "replans,replan_ms,collisions,ped_collisions,robot_collisions,steps,walls_discovered,"
-      "walls_received,wall_ms,note";
+      "walls_received,wall_ms,cpu_ms,note";
   return h;
 }
 
@@ -73,15 +73,15 @@ std::string toCsv(const TrialRow& r) {
      << r.key.mode << ',' << r.status << ',' << (r.success ? 1 : 0) << ',' << num(r.team_time_s)
      << ',' << times << ',' << r.rebuilds << ',' << r.replans << ',' << num(r.replan_ms) << ','
      << r.collisions << ',' << r.ped_collisions << ',' << r.robot_collisions << ',' << r.steps
-     << ',' << r.walls_discovered << ',' << r.walls_received << ',' << num(r.wall_ms) << ','
+     << ',' << r.walls_discovered << ',' << r.walls_received << ',' << num(r.wall_ms) << ',' << num(r.cpu_ms) << ','
      << clean(r.note);
   return os.str();
 }
 
 core::Result<TrialRow> parseCsv(const std::string& line) {
   const auto f = splitCsv(line);
-  if (f.size() != 20) {
-    return core::makeError("expected 20 columns, got " + std::to_string(f.size()));
+  if (f.size() != 21) {
+    return core::makeError("expected 21 columns, got " + std::to_string(f.size()));
   }
   TrialRow r;
   auto bad = [&](const char* col) { return core::makeError(std::string("bad value in column ") + col); };
@@ -117,7 +117,8 @@ core::Result<TrialRow> parseCsv(const std::string& line) {
   if (!parseNum(f[16], r.walls_discovered)) return bad("walls_discovered");
   if (!parseNum(f[17], r.walls_received)) return bad("walls_received");
   if (!parseNum(f[18], r.wall_ms)) return bad("wall_ms");
-  r.note = f[19];
+  if (!parseNum(f[19], r.cpu_ms)) return bad("cpu_ms");
+  r.note = f[20];
   return r;
 }
 

@@ -45,6 +45,7 @@ struct TrialRow {
   int walls_discovered = 0;
   int walls_received = 0;
   double wall_ms = 0.0;       ///< clock-measured (0 with --no-timing)
+  double cpu_ms = 0.0;        ///< the worker's CPU time for the trial (0 with --no-timing)
   std::string note;
 };
 
