@@ -105,7 +105,9 @@ void traceWalls(cv::Mat roi, cv::Point offset, cv::Size grid, const ExtractParam
     auto seg = [&](std::size_t i, std::size_t j) {
       out.segments.push_back(core::Segment{poly[i], poly[j]});
     };
-    if (n == 1) seg(0, 0);
+    if (n == 1) {  // a speckle: one cell wide, so that a LiDAR ray can hit it
+      out.segments.push_back(core::Segment{poly[0] - core::Vec2(0.5, 0.0), poly[0] + core::Vec2(0.5, 0.0)});
+    }
     if (n == 2) seg(0, 1);
     if (n >= 3) {
       for (std::size_t i = 0; i < n; ++i) seg(i, (i + 1) % n);

@@ -100,7 +100,13 @@ sim::Scenario buildScenario(const WorldOptions& w) {
     walls = std::move(m).value();
     name = w.map_yaml;
   }
-  auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals, r, w.iterations);
+  // Start/goal pairs must be connected for the planner, whose clearance is
+  // the radius plus the planning margin; 0.1 m more covers the coarse
+  // (0.25 m) flood fill. Found on the Intel map: a goal behind a 1.05 m gap
+  // passed a radius-only check and the planner could never reach it.
+  const double r_connect = r + w.config.planning_margin + 0.1;
+  auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals, r_connect,
+                                w.iterations);
   if (!s) throw CliError(s.error().message);
   return std::move(s).value();
 }

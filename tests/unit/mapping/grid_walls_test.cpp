@@ -214,16 +214,24 @@ TEST(GridWalls, OccupancyThresholdsApply) {
   EXPECT_NEAR(low->segments[0].length(), 1.9, 1e-9);  // centres 0.55 .. 2.45
 }
 
-TEST(GridWalls, SpecklesArePointsUnlessFiltered) {
+TEST(GridWalls, SpecklesAreOneCellWideUnlessFiltered) {
   auto g = makeGrid(30, 30, 0.1, 0);
   fillRect(g, 7, 8, 8, 9, 100);     // one cell
   fillRect(g, 15, 5, 16, 25, 100);  // a 2 m wall
   auto all = extractWalls(g, {});
   ASSERT_TRUE(all.ok());
   ASSERT_EQ(all->segments.size(), 2u) << dump(all->segments);
-  bool point = false;
-  for (const Segment& s : all->segments) point = point || s.length() == 0.0;
-  EXPECT_TRUE(point);
+  // The speckle is a segment across its cell (0.1 m), centred on the cell:
+  // a zero-length wall would stop a robot but no ray could ever see it.
+  bool speckle = false;
+  for (const Segment& s : all->segments) {
+    if (std::abs(s.length() - 0.1) < 1e-9) {
+      speckle = true;
+      EXPECT_NEAR(0.5 * (s.a.x() + s.b.x()), 0.75, 1e-9);
+      EXPECT_NEAR(0.5 * (s.a.y() + s.b.y()), 0.85, 1e-9);
+    }
+  }
+  EXPECT_TRUE(speckle) << dump(all->segments);
   ExtractParams p;
   p.min_segment_length = 0.5;
   auto filtered = extractWalls(g, p);
@@ -316,7 +324,9 @@ TEST(GridWalls, EmptyAndFullGrids) {
   auto dot = extractWalls(one, {});
   ASSERT_TRUE(dot.ok());
   ASSERT_EQ(dot->segments.size(), 1u);
-  EXPECT_EQ(dot->segments[0].a, Vec2(0.5, 0.5));
+  // A one-cell grid: the speckle spans its cell at the centre line.
+  EXPECT_EQ(dot->segments[0].a, Vec2(0.0, 0.5));
+  EXPECT_EQ(dot->segments[0].b, Vec2(1.0, 0.5));
 }
 
 TEST(GridWalls, RandomGridsGiveWallsInsideTheBounds) {

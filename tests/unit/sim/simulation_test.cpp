@@ -102,5 +102,23 @@ TEST(SimulationTest, StepByStepMatchesRun) {
   EXPECT_GE(ra.steps, steps);
 }
 
+// A real ROS map_server map (regression: point speckles used to be walls no
+// ray could see, and auto-picked goals could sit behind gaps the planner's
+// clearance cannot pass).
+TEST(SimulationTest, RealMapIntelEveryAgentArrivesWithoutWallCollisions) {
+  tools::WorldOptions w;
+  w.map_yaml = std::string(PECMAN_SOURCE_DIR) + "/tests/data/maps/intel.yaml";
+  w.agents = 3;
+  w.seed = 1;
+  w.config.seed = 1;
+  Simulation sim(tools::buildScenario(w), w.config);
+  const auto layer = tools::makeCorridorLayer(w);
+  sim.setCorridorLayer(layer.get());
+  const TrialResult r = sim.run();
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.collisions, 0);
+  for (const AgentResult& a : r.agents) EXPECT_TRUE(a.reached);
+}
+
 }  // namespace
 }  // namespace pecman::sim
