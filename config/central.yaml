@@ -8,6 +8,8 @@ log_level: info
 dds:
   # domain_id: 0          # default: ROS_DOMAIN_ID, else 0
   # config: file:///abs/path/cyclonedds.xml   # default: CYCLONEDDS_URI
+  # security: {enclave: /etc/pecman/pki/enclaves/central}   # DDS Security, off by default:
+  #   ./tools/pecman pki; keys and paths in docs/RELIABILITY.md "DDS Security"
 
 planning:
   frame: map

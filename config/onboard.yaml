@@ -24,6 +24,8 @@ topics:
 dds:
   # domain_id: 0          # default: ROS_DOMAIN_ID, else 0
   config: ""              # Cyclone XML or file:// URI; "" = CYCLONEDDS_URI
+  # security: {enclave: /etc/pecman/pki/enclaves/{robot}}   # example; DDS Security is off by
+  #   default (./tools/pecman pki; docs/RELIABILITY.md "DDS Security")
   publish_period: 0.05    # [s] e-stop state is published at most this late
   heartbeat_period: 0.1   # [s] /<robot>/heartbeat
   central_degraded_ok: true

@@ -57,3 +57,5 @@ robots:
     goal: {x: 2.0, y: 30.0}
 dds:
   config: dds/cyclonedds-loopback.xml   # all traffic on 127.0.0.1
+  # security: {enclave: ../build/pki/enclaves/world}   # DDS Security, off by default
+  #   (./tools/pecman pki; docs/RELIABILITY.md "DDS Security")

@@ -210,6 +210,23 @@ Result<void> readScalars(const Reader& root, FleetConfig& c) {
   return {};
 }
 
+// dds.security: file paths (relative ones against the config file's directory).
+Result<void> readSecurity(const Reader& r, FleetConfig& c) {
+  if (auto k = r.expectKeys({"enclave", "identity_ca", "identity_cert", "private_key", "permissions_ca",
+                             "governance", "permissions"});
+      !k) {
+    return k;
+  }
+  dds::SecurityFiles f;
+  for (std::size_t i = 0; i < dds::kSecurityConfigKeys.size(); ++i) {
+    if (auto e = r.string(dds::kSecurityConfigKeys[i], dds::securityField(f, i)); !e) return e;
+  }
+  const auto slash = c.source.rfind('/');
+  if (slash != std::string::npos) f.base_dir = c.source.substr(0, slash + 1);
+  c.dds_security = std::move(f);
+  return {};
+}
+
 Result<void> readSections(const Reader& root, FleetConfig& c) {
   if (auto k = root.expectKeys({"log_level", "dds", "planning", "robot", "rates", "timeouts", "ingest", "coord",
                                 "threads", "robots"});
@@ -219,10 +236,13 @@ Result<void> readSections(const Reader& root, FleetConfig& c) {
   if (auto e = root.string("log_level", c.log_level); !e) return e;
   if (root.has("dds")) {
     const Reader d = root.child("dds");
-    if (auto k = d.expectKeys({"domain_id", "config"}); !k) return k;
+    if (auto k = d.expectKeys({"domain_id", "config", "security"}); !k) return k;
     std::int64_t id = -1;
     if (auto e = firstError({d.integer("domain_id", 0, 232, id), d.string("config", c.dds_config)}); !e) return e;
     if (id >= 0) c.dds_domain = static_cast<std::uint32_t>(id);
+    if (d.has("security")) {
+      if (auto e = readSecurity(d.child("security"), c); !e) return e;
+    }
   }
   if (root.has("planning")) {
     if (auto e = readPlanning(root.child("planning"), c); !e) return e;

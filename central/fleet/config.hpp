@@ -17,6 +17,7 @@
 #include "shared/core/geometry.hpp"
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
+#include "shared/msg/dds/security_config.hpp"  // header-only SecurityFiles
 
 namespace pecman::fleet {
 
@@ -82,6 +83,7 @@ struct FleetConfig {
   ThreadsConfig threads;
   std::optional<std::uint32_t> dds_domain;  ///< none: ROS_DOMAIN_ID, else 0
   std::string dds_config;            ///< Cyclone XML / URI; "" = CYCLONEDDS_URI
+  std::optional<dds::SecurityFiles> dds_security;  ///< dds.security (DDS Security); none = off
   std::string log_level = "info";
 
   /// Index of the robot called `name`, -1 if none.

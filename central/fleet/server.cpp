@@ -42,6 +42,9 @@ core::Result<std::unique_ptr<FleetServer>> FleetServer::create(FleetConfig confi
   } else {
     po.domain_id = config.dds_domain;
     po.config = config.dds_config;
+    auto sec = dds::securityOptionsFrom(config.dds_security);
+    if (!sec) return sec.error();
+    po.security = *sec;
   }
   auto pp = dds::Participant::create(po);
   if (!pp) return core::makeError("DDS participant: " + pp.error().message);

@@ -60,6 +60,9 @@ core::Result<std::unique_ptr<OnboardApp>> OnboardApp::create(const OnboardConfig
   dds::ParticipantOptions po;
   po.domain_id = a->c_.domain_id;
   po.config = a->c_.dds_config;
+  auto sec = dds::securityOptionsFrom(a->c_.dds_security);
+  if (!sec) return sec.error();
+  po.security = *sec;
   auto pp = dds::Participant::create(po);
   if (!pp) return core::makeError("DDS participant: " + pp.error().message);
   a->pp_.emplace(std::move(*pp));

@@ -83,6 +83,17 @@ void readDds(YamlSection& root, OnboardConfig& c) {
   YamlSection s = root.section("dds");
   if (auto id = s.optInteger("domain_id", 0, 232)) c.domain_id = static_cast<std::uint32_t>(*id);
   c.dds_config = s.text("config", "");
+  if (s.has("security")) {  // paths relative to the config file's directory, "{robot}" expanded
+    YamlSection sec = s.section("security");
+    dds::SecurityFiles f;
+    for (std::size_t i = 0; i < dds::kSecurityConfigKeys.size(); ++i) {
+      dds::securityField(f, i) = expandRobot(sec.text(dds::kSecurityConfigKeys[i], ""), c.robot);
+    }
+    sec.finish();
+    const auto slash = c.source.rfind('/');
+    if (slash != std::string::npos) f.base_dir = c.source.substr(0, slash + 1);
+    c.dds_security = std::move(f);
+  }
   c.publish_period = s.number("publish_period", c.publish_period, 0.005, 1.0, "s");
   c.heartbeat_period = s.number("heartbeat_period", c.heartbeat_period, 0.01, 10.0, "s");
   c.central_degraded_ok = s.boolean("central_degraded_ok", c.central_degraded_ok);

@@ -17,6 +17,7 @@
 #include "onboard/app/grid_walls.hpp"
 #include "onboard/core/control_core.hpp"
 #include "shared/core/result.hpp"
+#include "shared/msg/dds/security_config.hpp"
 #include "shared/perception/residual_tracker.hpp"
 
 namespace pecman::onboard::app {
@@ -45,6 +46,7 @@ struct OnboardConfig {
   // dds:
   std::optional<std::uint32_t> domain_id;  ///< unset: ROS_DOMAIN_ID, else 0
   std::string dds_config;                  ///< Cyclone XML or URI; "" = CYCLONEDDS_URI
+  std::optional<dds::SecurityFiles> dds_security;  ///< dds.security (DDS Security); none = off
   double publish_period = 0.05;            ///< [s] DDS thread wake-up bound (state publishing)
   double heartbeat_period = 0.1;           ///< [s] /<robot>/heartbeat
   bool central_degraded_ok = true;         ///< a DEGRADED central heartbeat still counts

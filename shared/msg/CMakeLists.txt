@@ -62,7 +62,7 @@ pecman_add_library(msg
 
 # pecman::dds: participant, typed readers/writers, QoS presets, waitset.
 pecman_add_library(dds
-  SOURCES dds/error.cpp dds/topic_names.cpp dds/qos.cpp dds/security.cpp
+  SOURCES dds/error.cpp dds/topic_names.cpp dds/qos.cpp dds/security.cpp dds/security_config.cpp
           dds/participant.cpp dds/endpoint.cpp dds/waitset.cpp
           dds/sample_drop.cpp
   DEPS pecman::msg CycloneDDS::ddsc)

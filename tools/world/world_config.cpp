@@ -160,6 +160,15 @@ void readDds(YamlReader& root, WorldConfig& c, const std::string& base_dir) {
     cfg = "file://" + cfg;
   }
   c.dds.config = cfg;
+  if (auto sec = d->map("security")) {  // relative paths against base_dir (the file's directory)
+    dds::SecurityFiles f;
+    for (std::size_t i = 0; i < dds::kSecurityConfigKeys.size(); ++i) {
+      dds::securityField(f, i) = sec->text(dds::kSecurityConfigKeys[i], "");
+    }
+    sec->finish();
+    f.base_dir = base_dir;
+    c.dds.security = std::move(f);
+  }
   d->finish();
 }
 

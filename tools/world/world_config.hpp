@@ -23,6 +23,7 @@
 #include "shared/core/geometry.hpp"
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
+#include "shared/msg/dds/security_config.hpp"
 
 namespace pecman::world {
 
@@ -98,6 +99,7 @@ struct RobotParams {
 struct DdsParams {
   std::optional<std::uint32_t> domain_id;  ///< none: ROS_DOMAIN_ID, else 0
   std::string config;                      ///< Cyclone XML/URI; "" = CYCLONEDDS_URI
+  std::optional<dds::SecurityFiles> security;  ///< dds.security (DDS Security); none = off
 };
 
 struct WorldConfig {

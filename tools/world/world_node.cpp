@@ -30,6 +30,9 @@ core::Result<void> Node::startDds() {
   dds::ParticipantOptions po;
   po.domain_id = o_.domain_id ? o_.domain_id : c_.dds.domain_id;
   po.config = c_.dds.config;
+  auto sec = dds::securityOptionsFrom(c_.dds.security);
+  if (!sec) return sec.error();
+  po.security = *sec;
   auto pp = dds::Participant::create(po);
   if (!pp) return pp.error();
   pp_.emplace(std::move(*pp));

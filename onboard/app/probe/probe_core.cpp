@@ -86,6 +86,9 @@ core::Result<void> Probe::init() {
   dds::ParticipantOptions po;
   po.domain_id = opt.domain_id ? opt.domain_id : cfg.domain_id;
   po.config = cfg.dds_config;
+  auto sec = dds::securityOptionsFrom(cfg.dds_security);  // dds.security of the probe's config
+  if (!sec) return sec.error();
+  po.security = *sec;
   auto pp = dds::Participant::create(po);
   if (!pp) return pp.error();
   pp_.emplace(std::move(*pp));

@@ -1,0 +1,167 @@
+// The real pecman-onboard under DDS Security: pecman-onboard (identity
+// robot1) and pecman-motor-sim on a unix CAN bus, the in-process probe
+// (onboard/app/probe; identity "probe" = central + world rights) plays the
+// rest of the system. Secured, the robot drives its plan; a probe without
+// credentials cannot make it move (no plan, no heartbeat gets through) and
+// reads no /robot1/estop_state.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "onboard/app/probe/probe.hpp"
+#include "shared/msg/dds/testing/test_domain.hpp"
+
+extern char** environ;
+
+namespace pecman::onboard {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int waitExit(pid_t pid, double timeout) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    int st = 0;
+    if (::waitpid(pid, &st, WNOHANG) == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(timeout)) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+const fs::path kPki = fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki";
+
+class SecuredOnboard : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string cmd = "flock '" + kPki.string() + ".lock' '" + PECMAN_SOURCE_DIR + "/tools/pecman' pki --out '" +
+                            kPki.string() + "' --robots robot1,robot2 --domains 20-101 --tester probe > '" +
+                            kPki.string() + "-onboard.log' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(kPki.string() + "-onboard.log");
+  }
+  void SetUp() override {
+    auto id = dds::testing::testDomainId();
+    ASSERT_TRUE(id.ok()) << id.error().message;
+    domain_ = *id;
+    ::setenv("CYCLONEDDS_URI", dds::testing::loopbackConfigUri().c_str(), 0);
+    dir_ = fs::temp_directory_path() / ("pecman-secured-onboard-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    for (pid_t* p : {&onboard_, &sim_}) {
+      if (*p > 0) {
+        ::kill(*p, SIGKILL);
+        waitExit(*p, 5);
+      }
+    }
+    if (HasFailure()) std::printf("--- onboard.log\n%s", slurp(dir_ / "onboard.log").c_str());
+    fs::remove_all(dir_);
+  }
+
+  // The shipped onboard.yaml + unix bus + test domain + dds.security (relative
+  // to the config file's directory, as a deployment would write it).
+  std::string writeConfig() {
+    std::string yaml = slurp(std::string(PECMAN_SOURCE_DIR) + "/config/onboard.yaml");
+    const auto replace = [&](const std::string& from, const std::string& to) {
+      const auto at = yaml.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) yaml.replace(at, from.size(), to);
+    };
+    replace("bus: socketcan:can0", "bus: unix:" + (dir_ / "{robot}-can").string());
+    replace("  # domain_id: 0", "  domain_id: " + std::to_string(domain_) + "\n  security:\n    enclave: pki/enclaves/{robot}");
+    replace("realtime: auto", "realtime: off");
+    fs::create_directory_symlink(kPki, dir_ / "pki");
+    const std::string path = (dir_ / "onboard.yaml").string();
+    std::ofstream(path) << yaml;
+    return path;
+  }
+
+  // Runs the probe scenario against the secured onboard; probe_enclave "" = no security.
+  probe::ProbeReport run(const std::string& probe_enclave, double start_timeout) {
+    const std::string cfg_path = writeConfig();
+    auto cfg = app::loadConfig(cfg_path);
+    EXPECT_TRUE(cfg.ok()) << (cfg.ok() ? "" : cfg.error().message);
+    if (!cfg) return {};
+    EXPECT_TRUE(cfg->dds_security.has_value());
+    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--command-timeout", "0.5"},
+                 (dir_ / "motor_sim.log").string());
+    probe::ProbeOptions o;
+    o.cfg = *cfg;
+    o.cfg.dds_security.reset();
+    if (!probe_enclave.empty()) {
+      dds::SecurityFiles f;
+      f.enclave = (kPki / "enclaves" / probe_enclave).string();
+      o.cfg.dds_security = f;
+    }
+    o.scenario = "drive-straight";
+    o.domain_id = domain_;
+    o.start_timeout = start_timeout;
+    std::thread starter([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      onboard_ = spawn({PECMAN_ONBOARD_BIN, "--config", cfg_path}, (dir_ / "onboard.log").string());
+    });
+    probe::ProbeReport r = probe::runProbe(o);
+    starter.join();
+    ::kill(onboard_, SIGTERM);
+    EXPECT_EQ(waitExit(onboard_, 5.0), 0) << "pecman-onboard did not exit cleanly";
+    onboard_ = -1;
+    return r;
+  }
+
+  std::uint32_t domain_ = 0;
+  fs::path dir_;
+  pid_t sim_ = -1;
+  pid_t onboard_ = -1;
+};
+
+TEST_F(SecuredOnboard, DrivesThePlanFromASecuredCentral) {
+  const probe::ProbeReport r = run("probe", 40.0);
+  EXPECT_TRUE(r.ok);
+  for (const auto& f : r.failures) ADD_FAILURE() << f;
+}
+
+TEST_F(SecuredOnboard, UnsecuredPeerCannotMakeItDrive) {
+  const probe::ProbeReport r = run("", 8.0);
+  EXPECT_FALSE(r.ok) << "the robot drove on plans from a participant without credentials";
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_NE(r.failures.front().find("did not start driving"), std::string::npos) << r.failures.front();
+  EXPECT_NE(r.failures.front().find("estop_state: never received"), std::string::npos)
+      << "an unsecured participant read /robot1/estop_state: " << r.failures.front();
+}
+
+}  // namespace
+}  // namespace pecman::onboard
