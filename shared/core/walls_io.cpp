@@ -97,6 +97,9 @@ class Parser {
           return fail(line_no, "expected a finite number for origin, got '" +
                                    std::string(fields[*bad]) + "'");
         }
+        if (std::abs(xy[0]) > kMaxMapOrigin || std::abs(xy[1]) > kMaxMapOrigin) {
+          return fail(line_no, "expected origin X Y with |X|, |Y| <= 1000000 m");
+        }
         map.emplace(Box{Vec2(xy[0], xy[1]), Vec2(xy[0] + bounds_wh[0], xy[1] + bounds_wh[1])},
                     cell_);
         origin_allowed = false;

@@ -19,6 +19,9 @@ namespace pecman::core {
 
 /// Largest accepted width/height in metres (guards memory against typos).
 inline constexpr double kMaxMapExtent = 100000.0;
+/// Largest accepted |X|, |Y| of `origin` in metres (as mapping::kMaxOriginMagnitude
+/// and msg::DecodeLimits): beyond it the bounds lose their width to rounding.
+inline constexpr double kMaxMapOrigin = 1.0e6;
 
 /// Parses walls text; `source` names the input in error messages (a file name).
 Result<WallMap> parseWalls(std::string_view text, std::string_view source,

@@ -18,7 +18,8 @@ if(PECMAN_BUILD_FUZZ)
   endif()
 endif()
 
-add_custom_target(pecman-fuzz-all)
+add_custom_target(pecman-fuzz-all)         # the libFuzzer executables
+add_custom_target(pecman-fuzz-replay-all)  # the replay executables (CI, sanitizer builds)
 
 # pecman_add_fuzz_target(<name> SOURCES .. DEPS ..)
 function(pecman_add_fuzz_target name)
@@ -35,6 +36,7 @@ function(pecman_add_fuzz_target name)
            COMMAND pecman-fuzz-replay-${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
                    --optional ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz TIMEOUT 300)
+  add_dependencies(pecman-fuzz-replay-all pecman-fuzz-replay-${name})
 
   if(_pecman_libfuzzer)
     target_compile_options(pecman_fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -52,6 +52,22 @@ TEST(WallsIo, ErrorsNameSourceLineAndExpectation) {
   EXPECT_EQ(errorOf("bounds 1e9 10\n"), "test.walls:1: expected bounds W H with 0 < W, H <= 100000 m");
 }
 
+// Fuzz finding (tests/fuzz/regressions/walls_text/huge_origin): an origin of
+// 1e300 was accepted, the bounds lost their width to rounding and
+// formatWalls wrote "bounds 0 1", which does not parse.
+TEST(WallsIo, HugeOriginIsRejectedAndLargeOriginsRoundTrip) {
+  EXPECT_EQ(errorOf("bounds 1 1\norigin 1e300 0\n"),
+            "test.walls:2: expected origin X Y with |X|, |Y| <= 1000000 m");
+  EXPECT_EQ(errorOf("bounds 1 1\norigin 0 -1000001\n"),
+            "test.walls:2: expected origin X Y with |X|, |Y| <= 1000000 m");
+  auto r = parseWalls("bounds 0.5 2\norigin 1000000 -1000000\n", "m");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  auto again = parseWalls(formatWalls(*r), "formatted");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->bounds().min, r->bounds().min);
+  EXPECT_EQ(again->bounds().max, r->bounds().max);
+}
+
 TEST(WallsIo, WindowsLineEndingsAndTabs) {
   auto r = parseWalls("bounds\t10 10\r\n1\t1 2 2\r\n", "m");
   ASSERT_TRUE(r.ok()) << r.error().message;
