@@ -1,0 +1,188 @@
+#include "tools/demo/demo_config.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tools/sim/scenario.hpp"
+#include "tools/world/world_builder.hpp"
+#include "tools/world/world_config.hpp"
+
+namespace pecman::demo {
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string pose(const core::Pose2& p) { return "{x: " + num(p.x) + ", y: " + num(p.y) + ", yaw: " + num(p.yaw) + "}"; }
+
+/// world.yaml without per-robot starts/goals (`resolved` = nullptr) or with them.
+std::string worldText(const DemoOptions& o, const std::vector<DemoRobot>* resolved, const RunLayout& l) {
+  std::ostringstream y;
+  y << "# written by pecman-demo (tools/demo); docs/WORLD.md lists the keys\n";
+  y << "world:\n";
+  if (!o.walls_file.empty()) {
+    y << "  walls: \"" << std::filesystem::absolute(o.walls_file).string() << "\"\n";
+  } else {
+    y << "  scenario: " << o.scenario << "\n";
+  }
+  y << "  seed: " << o.seed << "\n  goal_tolerance: 0.5\n";
+  y << "time:\n  dt: 0.01\n  pose_rate: 50\n  record_period: 0.1\n";
+  y << "lidar:\n  rays: 360\n  range_max: 10.0\n  rate: 10\n  noise_sigma: 0.01\n  seed: " << o.seed << "\n";
+  y << "map:\n  resolution: " << num(o.map_resolution) << "\n  rate: 1.0\n";
+  y << "pedestrians:\n  count: " << o.pedestrians << "\n  seed: " << o.seed << "\n";
+  y << "robot:\n  radius: 0.5\n  wheel_radius: 0.1\n  track_width: 0.5\n  drive: can\n";
+  y << "  can:\n    bus: \"unix:" << l.bus_root << "/{robot}-can\"\n    profile: pecman\n";
+  y << "robots:\n";
+  for (int i = 0; i < o.robots; ++i) {
+    y << "  - name: robot" << (i + 1) << "\n";
+    const auto k = static_cast<std::size_t>(i);
+    if (!resolved && k < o.starts.size()) {
+      const core::Vec2 d = o.goals[k] - o.starts[k];
+      y << "    start: " << pose(core::Pose2{o.starts[k].x(), o.starts[k].y(), std::atan2(d.y(), d.x())}) << "\n";
+      y << "    goal: {x: " << num(o.goals[k].x()) << ", y: " << num(o.goals[k].y()) << "}\n";
+    }
+    if (resolved) {
+      const DemoRobot& r = (*resolved)[k];
+      y << "    start: " << pose(r.start) << "\n";
+      y << "    transform: " << pose(r.transform) << "\n";
+      y << "    goal: {x: " << num(r.goal.x()) << ", y: " << num(r.goal.y()) << "}\n";
+    }
+  }
+  y << "dds:\n  domain_id: " << l.domain << "\n  config: \"" << l.dds_uri << "\"\n";
+  return y.str();
+}
+
+}  // namespace
+
+core::Result<DemoWorld> resolveWorld(const DemoOptions& o) {
+  RunLayout probe;
+  probe.bus_root = "/tmp/unused";
+  probe.dds_uri = "file:///unused.xml";
+  const std::string text = worldText(o, nullptr, probe);
+  return worldFromText(o, text, "pecman-demo world.yaml");
+}
+
+core::Result<DemoWorld> worldFromText(const DemoOptions& o, const std::string& text, const std::string& source) {
+  auto cfg = world::parseWorldConfig(text, source, std::filesystem::current_path().string());
+  if (!cfg) return core::makeError("world config: " + cfg.error().message);
+  auto built = world::buildWorld(*cfg);
+  if (!built) return core::makeError("world: " + built.error().message);
+  DemoWorld w;
+  w.name = built->name;
+  w.walls = built->walls;
+  w.goal_tolerance = cfg->world.goal_tolerance;
+  if (o.walls_file.empty()) {
+    if (const sim::ScenarioSpec* s = sim::findScenario(o.scenario)) {
+      w.iterations = s->iterations;
+      w.step = s->step;
+    }
+  }
+  for (std::size_t i = 0; i < built->starts.size(); ++i) {
+    if (!built->goals[i]) return core::makeError("world: robot" + std::to_string(i + 1) + " has no goal");
+    DemoRobot r;
+    r.name = cfg->robots[i].name;
+    r.start = built->starts[i];
+    r.goal = *built->goals[i];
+    r.transform = r.start;
+    w.robots.push_back(r);
+  }
+  return w;
+}
+
+std::string worldYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
+  return worldText(o, &w.robots, l);
+}
+
+std::string centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
+  const core::Box& b = w.walls.bounds();
+  std::ostringstream y;
+  y << "# written by pecman-demo (tools/demo); docs/CENTRAL.md lists the keys\n";
+  y << "log_level: info\n";
+  y << "dds:\n  domain_id: " << l.domain << "\n  config: \"" << l.dds_uri << "\"\n";
+  y << "planning:\n  frame: map\n";
+  y << "  bounds: [" << num(b.min.x() - 1) << ", " << num(b.min.y() - 1) << ", " << num(b.max.x() + 1) << ", "
+    << num(b.max.y() + 1) << "]\n";
+  y << "  mode: shared\n  strategy: lazy-eager\n  seed: " << o.seed << "\n  goal_tolerance: " << num(w.goal_tolerance)
+    << "\n";
+  y << "  planner:\n    step: " << num(w.step) << "\n    iterations: " << w.iterations << "\n    clearance: "
+    << num(o.clearance) << "\n";
+  y << "robot:\n  radius: 0.5\n  max_speed: 1.0\n";
+  y << "rates:\n  control_hz: 20\n  heartbeat_hz: 20\n  markers_hz: 2\n  plan_republish_s: 0.5\n";
+  y << "coord:\n  enabled: true\n  flee_radius: 5.0\n  seed: " << o.seed << "\n";
+  y << "robots:\n";
+  for (const DemoRobot& r : w.robots) {
+    y << "  - name: " << r.name << "\n    transform: " << pose(r.transform) << "\n    goal: [" << num(r.goal.x())
+      << ", " << num(r.goal.y()) << "]\n";
+  }
+  return y.str();
+}
+
+std::string onboardYaml(const DemoOptions& o, const RunLayout& l) {
+  std::ostringstream y;
+  y << "# written by pecman-demo (tools/demo); config/onboard.yaml documents every key.\n";
+  y << "# One file for every robot: pecman-onboard --config onboard.yaml --robot robotK\n";
+  y << "robot:\n  radius: 0.5\n  max_speed: 1.0\n  wheel_radius: 0.1\n  track_width: 0.5\n";
+  y << "dds:\n  domain_id: " << l.domain << "\n  config: \"" << l.dds_uri << "\"\n";
+  y << "can:\n  bus: \"unix:" << l.bus_root << "/{robot}-can\"\n  profile: pecman\n";
+  if (!o.zone_estops) {
+    y << "supervisor:\n  # --zone-estops off: no obstacle/scan-in-zone e-stops (pedestrians and robots are\n"
+         "  # ghosts in pecman-world; the planner and the King keep robots apart)\n"
+         "  enabled: [plan_stale, central_lost, pose_stale, motor_lost, motor_fault, bus_down, bus_off, external]\n";
+  }
+  return y.str();
+}
+
+core::Result<void> writeConfigs(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
+  const std::pair<const char*, std::string> files[] = {
+      {"world.yaml", worldYaml(o, w, l)}, {"central.yaml", centralYaml(o, w, l)}, {"onboard.yaml", onboardYaml(o, l)}};
+  for (const auto& [name, text] : files) {
+    const std::string path = l.config + "/" + name;
+    std::ofstream out(path);
+    out << text;
+    if (!out) return core::makeError("cannot write " + path);
+  }
+  return {};
+}
+
+core::Result<std::uint32_t> claimDomain(std::optional<std::uint32_t> wanted) {
+  constexpr const char* kDir = "/tmp/pecman-dds-domains";
+  if (::mkdir(kDir, 0777) != 0 && errno != EEXIST) {
+    return core::makeError(std::string("cannot create ") + kDir + ": " + std::strerror(errno));
+  }
+  ::chmod(kDir, 01777);
+  const auto tryLock = [&](std::uint32_t id) {
+    const std::string path = std::string(kDir) + "/" + std::to_string(id) + ".lock";
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) return false;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return true;  // kept open: held until exit
+    ::close(fd);
+    return false;
+  };
+  if (wanted) {
+    if (*wanted > 232) return core::makeError("--domain: expected 0..232, got " + std::to_string(*wanted));
+    if (!tryLock(*wanted)) return core::makeError("--domain " + std::to_string(*wanted) + ": held by another process");
+    return *wanted;
+  }
+  constexpr std::uint32_t kFirst = 20, kLast = 101, n = kLast - kFirst + 1;
+  const auto start = static_cast<std::uint32_t>(::getpid() * 7u) % n;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t id = kFirst + (start + k) % n;
+    if (tryLock(id)) return id;
+  }
+  return core::makeError("every DDS domain id 20..101 is held by another process");
+}
+
+}  // namespace pecman::demo
