@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 pecman_add_library(sim
   SOURCES path_follow.cpp smart_bench.cpp known_walls.cpp layout.cpp scenarios.cpp
           scenario_plans.cpp simulation.cpp simulation_sense.cpp simulation_act.cpp
-          result_json.cpp
+          result_json.cpp faults.cpp
   DEPS pecman::planner pecman::core nlohmann_json::nlohmann_json)
 
 # Command-line plumbing shared by the project's tools.
@@ -25,7 +25,7 @@ target_include_directories(pecman_sim_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS
 # What the commands share: world options (scenario / --map / --walls) and the
 # campaign runner (trial table, worker processes, summary, figures).
 pecman_add_library(sim_app
-  SOURCES world_options.cpp campaign/trial_table.cpp campaign/worker_pool.cpp
+  SOURCES world_options.cpp fault_options.cpp campaign/trial_table.cpp campaign/worker_pool.cpp
           campaign/progress.cpp campaign/summary.cpp campaign/trial_runner.cpp
   DEPS pecman::sim pecman::corridor pecman::mapping pecman::cli nlohmann_json::nlohmann_json)
 target_compile_definitions(pecman_sim_app PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

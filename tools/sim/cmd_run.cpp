@@ -9,6 +9,7 @@
 #include "shared/core/walls_io.hpp"
 #include "tools/sim/cli_args.hpp"
 #include "tools/sim/commands.hpp"
+#include "tools/sim/fault_options.hpp"
 #include "tools/sim/render/render.hpp"
 #include "tools/sim/result_json.hpp"
 #include "tools/sim/world_options.hpp"
@@ -20,6 +21,8 @@ constexpr const char* kHelp = R"(usage: pecman-sim run (--scenario NAME | --map 
                      [--agents N] [--pedestrians M] [--strategy S] [--mode shared|independent]
                      --seed K --out DIR [--render] [--no-timing] [--time-limit S]
                      [--start X,Y/X,Y/...] [--goal X,Y/X,Y/...] [--iterations N]
+                     [--drop-rate P] [--kill-planner [A@]T,...] [--restart [A@]T,...]
+                     [--plan-timeout S]
                      [--king on|off]
 
 Runs one trial of the PECMAN loop and writes DIR/summary.json (with --render
@@ -39,14 +42,17 @@ int cmdRun(int argc, char** argv) {
   CliArgs a(argc, argv, 2);
   if (a.flag("--help")) {
     std::fputs(kHelp, stdout);
+    std::fputs(kFaultOptionsHelp, stdout);
     return 0;
   }
   WorldOptions w = parseWorldOptions(a);
   const std::string out = a.requiredText("--out");
   const bool render = a.flag("--render");
   const bool timing = !a.flag("--no-timing");
+  w.config.faults = parseFaultOptions(a, w.agents);
   a.finish();
   sim::Scenario scenario = buildScenario(w);
+  if (w.config.faults.any()) std::printf("faults: %s\n", describeFaults(w.config.faults).c_str());
   std::filesystem::create_directories(out);
 
   sim::Simulation simulation(std::move(scenario), w.config, timing ? &core::steadyClock() : nullptr);

@@ -28,6 +28,14 @@ nlohmann::json toJson(const TrialResult& r, bool timing) {
                       {"walls_discovered", a.walls_discovered},
                       {"walls_received", a.walls_received},
                       {"stopped_steps", a.stopped_steps}});
+    if (r.faults) {
+      agents.back()["faults"] = {{"shares_offered", a.faults.shares_offered},
+                                 {"shares_dropped", a.faults.shares_dropped},
+                                 {"obstacle_updates_dropped", a.faults.obstacle_updates_dropped},
+                                 {"planner_killed_s", a.faults.planner_killed_s},
+                                 {"estop_s", a.faults.estop_s},
+                                 {"estop_steps", a.faults.estop_steps}};
+    }
   }
   j["agent_time_s"] = times;
   j["rebuilds"] = r.rebuilds;

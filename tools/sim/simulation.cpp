@@ -27,6 +27,7 @@ Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::C
     a->planner = std::make_unique<planner::Planner>(p, core::WallMap(bounds), a->goal, a->rng, clock_);
     agents_.push_back(std::move(a));
   }
+  faults_ = std::make_unique<FaultInjector>(config_.faults, agents_.size(), config_.seed);
   // Pedestrians: free points, away from the agents' starts and goals.
   for (int k = 0; k < config_.pedestrians; ++k) {
     Pedestrian ped;

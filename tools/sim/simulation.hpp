@@ -24,6 +24,7 @@
 #include "central/planner/planner.hpp"
 #include "shared/core/clock.hpp"
 #include "tools/sim/corridor_layer.hpp"
+#include "tools/sim/faults.hpp"
 #include "tools/sim/scenario.hpp"
 
 namespace pecman::sim {
@@ -47,6 +48,7 @@ struct SimConfig {
   double planning_margin = 0.05; ///< planner clearance = robot_radius + this [m]
   std::uint64_t seed = 1;        ///< pedestrians and planner sampling
   planner::Params planner;       ///< base planner parameters (iterations/step from the scenario)
+  FaultConfig faults;            ///< fault injection (faults.hpp); off by default
 };
 
 struct AgentResult {
@@ -64,6 +66,7 @@ struct AgentResult {
   int walls_discovered = 0;      ///< wall portions found by its own LiDAR
   int walls_received = 0;        ///< wall portions received from teammates
   int stopped_steps = 0;         ///< steps without a valid path
+  AgentFaultStats faults;        ///< what fault injection did to this agent
 };
 
 struct TrialResult {
@@ -82,6 +85,7 @@ struct TrialResult {
   int robot_collisions = 0;
   int steps = 0;
   double wall_ms = 0.0;          ///< wall-clock time of the trial
+  bool faults = false;           ///< fault injection was on (summary.json gets the counters)
 };
 
 /// What the simulator exposes for rendering and tests.
@@ -140,6 +144,7 @@ class Simulation {
   int steps_ = 0;
   bool finished_ = false;
   double wall_ms_ = 0.0;
+  std::unique_ptr<FaultInjector> faults_;
 };
 
 /// Convenience: build, run, return.

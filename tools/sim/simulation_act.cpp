@@ -27,6 +27,8 @@ void Simulation::repair() {
   for (auto& ap : agents_) {
     Agent& a = *ap;
     if (a.done) continue;
+    const auto i = static_cast<std::size_t>(a.id);
+    if (!faults_->plannerAnswers(i, time_)) continue;  // killed planner: no repair, no new plan
     if (!a.new_walls.empty()) {
       a.planner->onWalls(a.new_walls, a.pos);
       a.new_walls.clear();
@@ -35,9 +37,11 @@ void Simulation::repair() {
     // pedestrians) as dynamic obstacles.
     obs = a.seen_peds;
     if (a.cmd.mode != core::CoordMode::kKing) obs.insert(obs.end(), a.seen_robots.begin(), a.seen_robots.end());
-    const planner::MorphReport m = a.planner->onObstacles(obs, a.pos, config_.robot_speed);
+    const auto& delivered = faults_->active() ? faults_->deliverObstacles(i, obs) : obs;  // lost updates
+    const planner::MorphReport m = a.planner->onObstacles(delivered, a.pos, config_.robot_speed);
     if (m.stopped) ++a.res.stopped_steps;
     a.path = a.planner->currentPath().points;
+    faults_->planPublished(i, time_);
   }
 }
 
@@ -74,7 +78,8 @@ void Simulation::move() {
   const double dt = config_.dt;
   for (auto& ap : agents_) {
     Agent& a = *ap;
-    if (a.done) {
+    const auto i = static_cast<std::size_t>(a.id);
+    if (a.done || faults_->estopped(i, time_)) {  // onboard e-stop: stale plan -> zero velocity
       a.vel = Vec2(0, 0);
       continue;
     }
@@ -84,7 +89,10 @@ void Simulation::move() {
       case core::CoordMode::kFollow:
       case core::CoordMode::kKing:
         // Pure pursuit of the carrot one step ahead on the path.
-        if (a.path.size() >= 2) target = advanceAlong(a.path, v * dt);
+        // (A killed planner's last plan is followed from where the robot is.)
+        if (a.path.size() >= 2) {
+          target = faults_->plannerAnswers(i, time_) ? advanceAlong(a.path, v * dt) : lookaheadPoint(a.path, a.pos, v * dt);
+        }
         break;
       case core::CoordMode::kFlee: {
         const double speed = a.cmd.max_speed > 0.0 ? std::min(a.cmd.max_speed, v) : v;
@@ -163,8 +171,10 @@ TrialResult Simulation::result() const {
   r.steps = steps_;
   r.wall_ms = wall_ms_;
   r.success = !agents_.empty();
+  r.faults = config_.faults.any();
   for (const auto& ap : agents_) {
     AgentResult a = ap->res;
+    a.faults = faults_->stats(static_cast<std::size_t>(ap->id));
     const planner::Counters& c = ap->planner->counters();
     a.rebuilds = c.rebuilds;
     a.replans = c.replans;

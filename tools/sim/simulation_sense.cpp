@@ -109,6 +109,7 @@ void Simulation::scanAndShare() {
     for (const auto& [w, cells] : ap->found) {
       for (auto& bp : agents_) {
         if (bp.get() == ap.get() || bp->done) continue;
+        if (faults_->dropShare(static_cast<std::size_t>(bp->id))) continue;  // fault injection
         fresh.clear();
         bp->known.mark(w, cells.first, cells.second, fresh);
         for (const auto& [c0, c1] : fresh) {

@@ -27,3 +27,15 @@ if(TARGET pecman::dds AND TARGET pecman::dds_testing)
     add_dependencies(security_onboard_test pecman-onboard pecman-motor-sim)
   endif()
 endif()
+
+# Simulator fault injection (tools/sim/faults.hpp, pecman-sim run --drop-rate ...).
+if(TARGET pecman::sim_app)
+  pecman_add_test(sim_faults_test
+    SOURCES sim_faults_test.cpp
+    DEPS pecman::sim_app
+    LABELS integration
+    TIMEOUT 600)
+  pecman_add_test(fault_options_test
+    SOURCES fault_options_test.cpp
+    DEPS pecman::sim_app)
+endif()
