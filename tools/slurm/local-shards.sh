@@ -62,7 +62,7 @@ mkdir -p "$out/logs"
 
 # run_shard I: one array task, its output in DIR/logs/shard-I.log.
 run_shard() {
-  SLURM_ARRAY_TASK_ID=$1 SLURM_ARRAY_TASK_COUNT=$shards SLURM_ARRAY_TASK_MIN=0 \
+  SLURM_ARRAY_JOB_ID=local SLURM_ARRAY_TASK_ID=$1 SLURM_ARRAY_TASK_COUNT=$shards SLURM_ARRAY_TASK_MIN=0 \
     SLURM_ARRAY_TASK_MAX=$((shards - 1)) SLURM_CPUS_PER_TASK=$per PECMAN_SIM=$sim \
     bash "$here/campaign.sbatch" "$out" "${campaign[@]}" >>"$out/logs/shard-$1.log" 2>&1
 }
@@ -76,15 +76,15 @@ if [ "$runner" = parallel ]; then
   PECMAN_CAMPAIGN_ARGV=$(printf '%s\0' "${campaign[@]}" | base64 -w0)
   export PECMAN_CAMPAIGN_ARGV
   # shellcheck disable=SC2016  # expanded by the shell parallel starts
-  parallel --will-cite -j "$par" --joblog "$out/logs/parallel.joblog" \
+  PARALLEL_SHELL=bash parallel --will-cite -j "$par" --joblog "$out/logs/parallel.joblog" \
     'mapfile -d "" -t campaign < <(printf %s "$PECMAN_CAMPAIGN_ARGV" | base64 -d); run_shard {}' \
     ::: $(seq 0 $((shards - 1))) || failed=$?
 else
-  declare -A pids=()
+  pids=()
   for ((i = 0; i < shards; i++)); do
     while [ "$(jobs -rp | wc -l)" -ge "$par" ]; do wait -n || true; done
     run_shard "$i" &
-    pids[$i]=$!
+    pids+=($!)
   done
   for i in "${!pids[@]}"; do
     wait "${pids[$i]}" || { failed=$((failed + 1)); echo "local-shards.sh: shard $i failed, see $out/logs/shard-$i.log" >&2; }

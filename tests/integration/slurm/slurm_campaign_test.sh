@@ -9,10 +9,11 @@
 # plain shell): the merged trials.csv rows (sorted) and summary.json (less
 # command/machine/wall_clock_s/jobs) equal those of `pecman-sim campaign` run
 # directly; every shard ran some trials and the shards add up; the array tasks
-# really ran under Slurm. Also that a failing array cancels its merge job
-# instead of leaving it pending. Never skips: anything missing (root, slurm,
-# munge, parallel) fails with the reason. Set PECMAN_KEEP_TMP=1 to keep the
-# temporary directory (it is kept anyway when the test fails).
+# really ran under Slurm. Also that a requeued task resumes, and that a
+# failing array cancels its merge job instead of leaving it pending. Never
+# skips: anything missing (root, slurm, munge, parallel) fails with the reason.
+# Set PECMAN_KEEP_TMP=1 to keep the temporary directory (it is kept anyway
+# when the test fails).
 set -uo pipefail
 
 sim=${1:?usage: slurm_campaign_test.sh PECMAN_SIM REPO_ROOT}
@@ -123,6 +124,23 @@ for ((i = 0; i < shards; i++)); do
     || fail "shard $i's log does not show array task ${array_id}_$i"
 done
 same_as_reference slurm "$sl"
+
+# 2b. A requeued task resumes: drop shard 1's last row (as if the task had
+#     been stopped there), requeue the task, and it runs only that trial.
+task1="${array_id}_1"
+rows "$sl/shard-1" >"$tmp/shard-1.before"
+n1=$(count_rows "$sl/shard-1")
+head -n -1 "$sl/shard-1/trials.csv" >"$tmp/shard-1.cut" && mv "$tmp/shard-1.cut" "$sl/shard-1/trials.csv"
+# Slurm holds a requeued job back (Reason=BeginTime; over 100 s here): start it now.
+if scontrol requeue "$task1" && scontrol update JobId="$task1" StartTime=now && slurm_wait "$task1" 60; then
+  grep -q "resuming, $((n1 - 1)) of $n1 trials already done" "$sl/logs/shard-1.log" \
+    || fail "requeued task $task1 did not resume (log: $sl/logs/shard-1.log)"
+  rows "$sl/shard-1" | diff "$tmp/shard-1.before" - >/dev/null \
+    || fail "requeued task $task1: shard 1's rows differ from its first run"
+else
+  fail "requeueing $task1 failed"
+  show_logs "$sl"
+fi
 echo "slurm_campaign_test: Slurm part done ($((SECONDS - start)) s)" >&2
 
 # 3. A failing array (a bad campaign option): its merge is cancelled, not
