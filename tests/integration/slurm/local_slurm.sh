@@ -19,6 +19,7 @@
 
 SLURM_TEST_DIR=''
 SLURM_TEST_PIDS=()
+SLURM_TEST_GUARD=''  # pid of the watchdog that cleans up after a killed shell
 
 slurm_fail() { printf 'local_slurm: FAILED: %s\n' "$*" >&2; return 1; }
 
@@ -111,6 +112,13 @@ EOF
     fi
     sleep 0.5
   done
+  # If this shell dies without running its trap (SIGKILL, e.g. a ctest
+  # timeout), a guard ends the cluster: it polls this shell's pid.
+  (
+    while kill -0 $$ 2>/dev/null; do sleep 1; done
+    SLURM_TEST_GUARD=''
+    slurm_stop ) >/dev/null 2>&1 &
+  SLURM_TEST_GUARD=$!
   printf 'local_slurm: cluster pecman%s up: ports %s/%s, %s CPUs, logs in %s/log\n' "$$" "$p" $((p + 1)) "$cpus" "$dir" >&2
 }
 
@@ -144,6 +152,11 @@ slurm_wait() {
 slurm_stop() {
   [ -n "$SLURM_TEST_DIR" ] || return 0
   local dir=$SLURM_TEST_DIR pid i
+  if [ -n "$SLURM_TEST_GUARD" ]; then
+    kill "$SLURM_TEST_GUARD" 2>/dev/null || true
+    wait "$SLURM_TEST_GUARD" 2>/dev/null || true
+    SLURM_TEST_GUARD=''
+  fi
   if [ -n "${SLURM_CONF:-}" ] && [ ${#SLURM_TEST_PIDS[@]} -ge 3 ]; then
     scancel --quiet --full --user=root 2>/dev/null || true
     for ((i = 0; i < 20; i++)); do
