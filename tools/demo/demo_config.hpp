@@ -63,6 +63,7 @@ struct DemoOptions {
   double video_fps = 12.0;
   double frame_period = 0.25;         ///< [s] of simulated time per animation frame
   bool verbose = false;
+  bool patrol = false;                ///< soak: shuttle start <-> goal until the time limit
   bool render_only = false;           ///< only draw OUT from an earlier run's files
 };
 

@@ -145,7 +145,9 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
     const Child& c = children[i];
     processes_ok = processes_ok && ((c.exited && c.exit_code == 0 && !c.killed_after_grace) || c.fault_killed);
   }
-  m["success"] = all_reached && processes_ok && f.end_reason == "all reached";
+  m["success"] = (all_reached && processes_ok && f.end_reason == "all reached") ||
+                 (o.patrol && processes_ok && f.end_reason == "patrol done");
+  if (o.patrol) m["patrol_legs"] = f.patrol_legs;
   m["fault_test_done"] = f.end_reason == "fault test done";
   m["end_reason"] = f.end_reason;
   m["team_time_s"] = (all_reached && team_end > 0 && team_start > 0) ? nlohmann::json(team_end - team_start) : nlohmann::json(nullptr);

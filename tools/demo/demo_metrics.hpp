@@ -30,6 +30,7 @@ struct RunFacts {
   std::vector<int> resets_per_robot;
   nlohmann::json faults = nlohmann::json::array();
   std::vector<RssTrack> rss;         ///< per child (ChildSet index)
+  std::vector<int> patrol_legs;      ///< --patrol: goals reached per robot
   ObserverView view;
 };
 

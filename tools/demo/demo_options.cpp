@@ -44,6 +44,8 @@ OUT/demo.png, OUT/demo.mp4, every process's log (OUT/logs) and the records.
   --video-fps F         animation playback rate (12)
   --frame-period S      simulated seconds per animation frame (0.25)
   --verbose             more progress lines
+  --patrol              soak mode: every robot shuttles between its start and goal
+                        (new goals on /ROBOT/goal_pose) until the time limit; exit 0
   --render-only         only draw demo.png / demo.mp4 from the files of an earlier run in OUT
 Exit status: 0 every robot reached its goal and every process stopped cleanly;
 1 a process failed (named, with the tail of its log); 2 bad command line;
@@ -173,6 +175,7 @@ DemoOptions parseOptions(int argc, char** argv) {
   o.frame_period = a.number("--frame-period", o.frame_period);
   o.verbose = a.flag("--verbose");
   o.render_only = a.flag("--render-only");
+  o.patrol = a.flag("--patrol");
   a.finish();
   const auto positive = [](const char* name, double v) {
     if (!(v > 0.0)) throw tools::CliError(std::string(name) + ": expected a positive number");

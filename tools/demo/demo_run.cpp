@@ -270,6 +270,15 @@ int Run::exec() {
     }
     if (o_.auto_reset) operatorResets(v);
     progress(v, false);
+    if (o_.patrol) {
+      patrol(v);
+      if (t >= o_.time_limit) {
+        progress(v, true);
+        facts_.end_reason = "patrol done";
+        break;
+      }
+      continue;
+    }
     bool all = true;
     for (const RobotView& r : v.robots) all = all && r.reached_t > 0;
     bool faults_done = true;

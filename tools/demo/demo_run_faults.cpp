@@ -37,9 +37,11 @@ void Run::fireFault(FaultState& f) {
       break;
     case FaultSpec::Kind::kStartCentral:
       if (children_[central].pid > 0) break;
+      if (o_.patrol) republish_at_ = {f.t_mono + 3.0, f.t_mono + 6.0};
       if (auto r = children_.restart(central); !r) failure_ = r.error().message;
       break;
     case FaultSpec::Kind::kRestartCentral:
+      if (o_.patrol) republish_at_ = {f.t_mono + 3.0, f.t_mono + 6.0};
       children_.signal(central, SIGTERM, true);
       if (!children_.waitExit(central, 3.0)) children_.signal(central, SIGKILL, true);
       children_.waitExit(central, 2.0);
@@ -165,6 +167,28 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
     f.finished = true;
     say("%s: no recovery within %.0f s", f.spec.text.c_str(), kRecoveryTimeout);
   }
+}
+
+void Run::patrol(const ObserverView& v) {
+  const double now = monoNow();
+  legs_.resize(w_.robots.size(), 0);
+  for (std::size_t i = 0; i < v.robots.size(); ++i) {
+    if (v.robots[i].reached_t < 0) continue;
+    ++legs_[i];
+    const DemoRobot& r = w_.robots[i];
+    const core::Vec2 next = legs_[i] % 2 == 1 ? r.start.position() : r.goal;
+    if (auto s = observer_->sendGoal(i, next); !s) say("patrol: %s: %s", r.name.c_str(), s.error().message.c_str());
+    if (o_.verbose) say("patrol: %s leg %d done, next goal (%.1f, %.1f)", r.name.c_str(), legs_[i], next.x(), next.y());
+  }
+  // A restarted central starts from its config's goals: send the current ones again.
+  for (double& t : republish_at_) {
+    if (t < 0 || now < t) continue;
+    t = -1.0;
+    for (std::size_t i = 0; i < v.robots.size(); ++i) {
+      if (auto s = observer_->sendGoal(i, v.robots[i].goal); !s) say("patrol: %s", s.error().message.c_str());
+    }
+  }
+  facts_.patrol_legs = legs_;
 }
 
 bool Run::terminalFaultsDone() const {

@@ -47,6 +47,7 @@ class Run {
   void measureFault(FaultState& f, const ObserverView& v);
   void measureCentralKill(FaultState& f, const ObserverView& v, double age);
   bool terminalFaultsDone() const;
+  void patrol(const ObserverView& v);
   void operatorResets(const ObserverView& v);
   void progress(const ObserverView& v, bool force);
   void sampleRss();
@@ -69,6 +70,8 @@ class Run {
   double last_progress_ = -1.0, last_rss_ = -1.0;
   std::vector<double> last_reset_;
   std::vector<FaultState> faults_;
+  std::vector<int> legs_;           // patrol: goals reached per robot
+  std::vector<double> republish_at_;  // patrol: monotonic times to re-send the current goals
   RunFacts facts_;
 };
 

@@ -25,6 +25,7 @@ struct RobotIo {
   std::optional<dds::Reader<msg::idl::EstopState>> estop_state;
   std::optional<dds::Reader<msg::idl::Heartbeat>> heartbeat;
   std::optional<dds::Writer<msg::idl::Bool>> estop;
+  std::optional<dds::Writer<msg::idl::PoseStamped>> goal_pose;
   std::vector<core::Vec2> last_plan;
 };
 
@@ -76,7 +77,7 @@ void Observer::Impl::onPose(std::size_t i) {
     v.has_pose = true;
     v.pose = *p;
     v.pose_t = t;
-    if (v.reached_t < 0 && (p->position() - io[i]->goal).norm() <= world.goal_tolerance) v.reached_t = t;
+    if (v.reached_t < 0 && (p->position() - v.goal).norm() <= world.goal_tolerance) v.reached_t = t;
   });
 }
 
@@ -198,6 +199,7 @@ core::Result<std::unique_ptr<Observer>> Observer::create(const dds::ParticipantO
   Impl& s = *impl;
   s.world = world;
   s.view.robots.resize(world.robots.size());
+  for (std::size_t i = 0; i < world.robots.size(); ++i) s.view.robots[i].goal = world.robots[i].goal;
   const auto open = [&](const char* name, const char* header) -> std::FILE* {
     std::FILE* f = std::fopen((dir + "/" + name).c_str(), "w");
     if (f && header) std::fputs(header, f);
@@ -227,6 +229,9 @@ core::Result<std::unique_ptr<Observer>> Observer::create(const dds::ParticipantO
     if (!est) return err(est.error());
     if (!hb) return err(hb.error());
     if (!w) return err(w.error());
+    auto gp = dds::Writer<msg::idl::PoseStamped>::create(s.participant, ns + "goal_pose", dds::qos::defaults());
+    if (!gp) return err(gp.error());
+    io->goal_pose.emplace(std::move(*gp));
     io->pose.emplace(std::move(*pose));
     io->plan.emplace(std::move(*plan));
     io->coord.emplace(std::move(*coord));
@@ -299,6 +304,21 @@ ObserverView Observer::view() const {
 core::Result<void> Observer::requestReset(std::size_t robot) {
   auto s = msg::toBoolMsg(false);
   auto w = impl_->io[robot]->estop->write(s);
+  if (!w) return w.error();
+  return {};
+}
+
+core::Result<void> Observer::sendGoal(std::size_t robot, const core::Vec2& goal) {
+  {
+    std::lock_guard l(impl_->mu);
+    impl_->view.robots[robot].goal = goal;
+    impl_->view.robots[robot].reached_t = -1.0;
+  }
+  auto stamp = msg::rosTimeFromNanos(static_cast<std::int64_t>(realNow() * 1e9));
+  if (!stamp) return stamp.error();
+  auto s = msg::toPoseStampedMsg(core::Pose2{goal.x(), goal.y(), 0.0}, msg::Header{*stamp, "map"});
+  if (!s) return s.error();
+  auto w = impl_->io[robot]->goal_pose->write(*s);
   if (!w) return w.error();
   return {};
 }

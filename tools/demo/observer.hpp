@@ -56,6 +56,7 @@ struct RobotView {
   double latched_t = -1.0;        ///< receipt of the newest transition to latched
   double robot_hb_t = -1.0;       ///< newest /<r>/heartbeat receipt
   int coord_mode = -1;
+  core::Vec2 goal{0.0, 0.0};      ///< the goal reached_t refers to ("map")
 };
 
 struct ObserverView {
@@ -76,6 +77,9 @@ class Observer {
   ObserverView view() const;
   /// /<robot>/estop false: a reset request (no-op on the robot if nothing is latched).
   core::Result<void> requestReset(std::size_t robot);
+  /// /<robot>/goal_pose (frame "map"): a new goal for the central; goal
+  /// detection (reached_t) restarts for it.
+  core::Result<void> sendGoal(std::size_t robot, const core::Vec2& goal);
 
   struct Impl;
 

@@ -1,16 +1,33 @@
-# `pecman demo`: the main job. Writes everything to out/demo/.
+# `pecman demo`: the one-command full-system demo (docs/DEMO.md).
+#
+# Installs what is missing (setup), builds the processes and the launcher
+# (build/host), then runs tools/demo's pecman-demo: pecman-world,
+# pecman-central and per robot pecman-onboard + pecman-motor-sim as separate
+# processes over loopback DDS on a private domain; outputs in out/demo/
+# (metrics.json, demo.png, demo.mp4, logs/). Options go to pecman-demo
+# (`./tools/pecman demo --help`), e.g. --robots 2 --time-limit 120 --headless.
 
 pecman_demo() {
+  local a defaults=(--repo "$ROOT" --out "$ROOT/out/demo")
+  for a in "$@"; do
+    if [ "$a" = "--help" ] || [ "$a" = "-h" ]; then
+      [ -x "$ROOT/build/host/bin/pecman-demo" ] && exec "$ROOT/build/host/bin/pecman-demo" --help
+    fi
+    case "$a" in --out|--out=*) defaults=(--repo "$ROOT") ;; esac
+  done
   pecman_setup
-  pecman_build host
-  local out="$ROOT/out/demo"
-  mkdir -p "$out"
-  local sim="$ROOT/build/host/bin/pecman-sim"
-  log "planning across the Building test map (tests/data/building41.walls)"
-  "$sim" plan --walls "$ROOT/tests/data/building41.walls" --start 2,2 --goal 30,30 \
-    --nodes 15000 --seed 1 --json > "$out/plan.json"
-  log "running the single-robot SMART benchmark (15 moving discs)"
-  "$sim" smart-bench --obstacle-speed 2 --trials 20 --seed 1 --json > "$out/smart-bench.json"
-  log "done: outputs in $out/"
-  ls -1 "$out"
+  pecman_build_demo host
+  log "running the full-system demo (Ctrl-C stops every process cleanly)"
+  # exec: Ctrl-C reaches pecman-demo, which stops its children in order.
+  exec "$ROOT/build/host/bin/pecman-demo" "${defaults[@]}" "$@"
+}
+
+# Builds only what the demo runs (faster than the whole tree on 2 cores).
+pecman_build_demo() {
+  local preset=${1:-host}
+  if [ ! -f "$ROOT/build/$preset/build.ninja" ]; then
+    cmake --preset "$preset" >/dev/null || die "cmake configure ($preset) failed"
+  fi
+  cmake --build --preset "$preset" -j "$(nproc 2>/dev/null || echo 2)" --target pecman-demo \
+    || die "build ($preset) of pecman-demo failed"
 }
