@@ -157,12 +157,13 @@ void drawFrame(cv::Mat& img, const Canvas& cv_, const DemoWorld& w, const Record
   const Event* king = at(r.king, t);
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
     const cv::Scalar col = kColors[i % 8];
+    const cv::Scalar trail = 0.45 * col + 0.55 * cv::Scalar(255, 255, 255);  // driven: light, 2 px
     const auto& ps = r.poses[i];
     // Trail; segments driven while this robot was the King underlaid in gold.
     const std::size_t stride = whole_run ? 1 : 3;  // 0.1 s rows; the animation draws every third
     for (std::size_t k = stride, prev = 0; k < ps.size() && ps[k].t <= t; prev = k, k += stride) {
       if (ps[k].king) cv::line(img, cv_.px(ps[prev].p), cv_.px(ps[k].p), {0, 200, 255}, 5, cv::LINE_AA);
-      cv::line(img, cv_.px(ps[prev].p), cv_.px(ps[k].p), col, 1, cv::LINE_AA);
+      cv::line(img, cv_.px(ps[prev].p), cv_.px(ps[k].p), trail, 2, cv::LINE_AA);
     }
     const core::Vec2 g = w.robots[i].goal;
     cv::drawMarker(img, cv_.px(g), col, cv::MARKER_TILTED_CROSS, cv_.len(0.8), 2);
@@ -189,7 +190,7 @@ void drawFrame(cv::Mat& img, const Canvas& cv_, const DemoWorld& w, const Record
                 king && king->value >= 0 && static_cast<std::size_t>(king->value) < w.robots.size()
                     ? w.robots[static_cast<std::size_t>(king->value)].name.c_str() : "none");
   cv::putText(img, buf, {10, y + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(img, "grey: true walls  black: known to central  orange: pedestrians  X: goals  thin: plans  gold: King",
+  cv::putText(img, "grey: true walls  black: known to central  orange: pedestrians  X: goals  light: driven  dotted: plan  gold: King",
               {10, y + 40}, cv::FONT_HERSHEY_SIMPLEX, 0.38, {60, 60, 60}, 1, cv::LINE_AA);
 }
 
@@ -235,6 +236,14 @@ core::Result<void> renderRun(const DemoOptions& o, const DemoWorld& w, const Run
     vw.write(img);
   }
   vw.release();
+  // Read the animation back: it must decode, and its middle frame is kept
+  // as OUT/demo-mid.png (a snapshot with plans, King and e-stops mid-run).
+  cv::VideoCapture cap(path);
+  const double frames = cap.isOpened() ? cap.get(cv::CAP_PROP_FRAME_COUNT) : 0.0;
+  if (frames < 1.0) return core::makeError("render: " + path + " does not decode");
+  cap.set(cv::CAP_PROP_POS_FRAMES, std::floor(frames / 2.0));
+  cv::Mat mid;
+  if (cap.read(mid) && !mid.empty()) cv::imwrite(l.out + "/demo-mid.png", mid);
   return {};
 }
 

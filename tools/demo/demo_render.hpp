@@ -3,7 +3,8 @@
 // time) and the launcher's DDS records (plans, the central's known walls,
 // King, e-stops; CLOCK_REALTIME, moved to sim time with world-summary.json
 // start_realtime_s). Writes OUT/demo.png (the whole run) and OUT/demo.mp4
-// (OpenCV VideoWriter, MPEG-4; OUT/demo.avi with MJPG if that fails).
+// (OpenCV VideoWriter, MPEG-4; OUT/demo.avi with MJPG if that fails), read
+// back to check it decodes; its middle frame is OUT/demo-mid.png.
 #pragma once
 
 #include "shared/core/result.hpp"

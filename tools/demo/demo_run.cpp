@@ -50,7 +50,7 @@ core::Result<void> Run::setup() {
   l_.bus_root = "/tmp/pecman-demo." + std::to_string(::getpid());
   std::error_code ec;
   for (const auto& d : {l_.config, l_.logs, l_.world, l_.record}) fs::remove_all(d, ec);
-  for (const char* f : {"metrics.json", "demo.png", "demo.mp4", "demo.avi"}) fs::remove(l_.out + "/" + f, ec);
+  for (const char* f : {"metrics.json", "demo.png", "demo-mid.png", "demo.mp4", "demo.avi"}) fs::remove(l_.out + "/" + f, ec);
   for (const auto& d : {l_.config, l_.logs, l_.world, l_.record, l_.bus_root}) {
     fs::create_directories(d, ec);
     if (ec) return core::makeError("cannot create " + d + ": " + ec.message());
