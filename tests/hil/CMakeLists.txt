@@ -91,5 +91,6 @@ if(TARGET pecman-onboard AND TARGET pecman-onboard-probe AND TARGET pecman-motor
   pecman_hil_scenario(onboard_drive CROSS TIMEOUT 600)
   pecman_hil_scenario(onboard_estop CROSS TIMEOUT 900)
   pecman_hil_scenario(onboard_bus_down CROSS TIMEOUT 600)
+  pecman_hil_scenario(onboard_motor_fault CROSS TIMEOUT 600)
   pecman_hil_scenario(onboard_odrive CROSS TIMEOUT 600)
 endif()

@@ -3,7 +3,8 @@
 //   pecman-motor-sim --bus unix:/tmp/pecman/bus0 [--profile pecman|odrive] [options]
 //
 // Design: one thread. epoll waits on the bus fd, a timerfd at --rate and a
-// signalfd (SIGINT/SIGTERM); every timer tick drains received frames into
+// signalfd (SIGINT/SIGTERM stop; SIGUSR1 injects the --signal-fault fault,
+// SIGUSR2 clears it: fault injection from a test script); every timer tick drains received frames into
 // MotorSim, steps it with the monotonic time since start and sends what it
 // produced. Events (state changes, timeouts, faults) go to stdout as
 // "[   t.ttt] text"; --log-frames also prints every frame (candump style).
@@ -41,6 +42,7 @@ constexpr const char* kUsage = R"(usage: pecman-motor-sim --bus SPEC [options]
   --clear-at T             the fault goes away by itself at T
   --silent-at T            stop talking (and listening) at T; --resume-at T
   --schedule FILE          more events, lines "T fault KIND|clear|silent|resume"
+  --signal-fault KIND      the fault SIGUSR1 injects (default overcurrent); SIGUSR2 clears
   --duration S             exit after S seconds (default: run until SIGINT/SIGTERM)
   --rate HZ                simulation rate (default 500)
   --log-frames             print every frame sent and received
@@ -58,6 +60,7 @@ struct Options {
   double duration = 0.0;
   double rate = 500.0;
   bool log_frames = false;
+  can::native::FaultCode signal_fault = can::native::FaultCode::kNone;  ///< SIGUSR1
 };
 
 Options parse(int argc, char** argv) {
@@ -106,6 +109,9 @@ Options parse(int argc, char** argv) {
   o.duration = a.number("--duration", 0.0);
   o.rate = a.number("--rate", 500.0);
   o.log_frames = a.flag("--log-frames");
+  const auto sig_fault = motorsim::parseFaultName(a.text("--signal-fault", "overcurrent"));
+  if (!sig_fault) throw tools::CliError("--signal-fault: " + sig_fault.error().message);
+  o.signal_fault = *sig_fault;
   a.finish();
   if (auto v = s.validate(); !v) throw tools::CliError(v.error().message);
   if (!(o.rate >= 10.0 && o.rate <= 10000.0)) throw tools::CliError("--rate: expected 10..10000 Hz");
@@ -122,6 +128,8 @@ bool setupLoop(int bus_fd, double rate, LoopFds& fds) {
   sigemptyset(&mask);
   sigaddset(&mask, SIGINT);
   sigaddset(&mask, SIGTERM);
+  sigaddset(&mask, SIGUSR1);
+  sigaddset(&mask, SIGUSR2);
   sigprocmask(SIG_BLOCK, &mask, nullptr);
   fds.sfd = ::signalfd(-1, &mask, SFD_CLOEXEC);
   fds.tfd = ::timerfd_create(CLOCK_MONOTONIC, TFD_CLOEXEC);
@@ -167,7 +175,15 @@ int run(const Options& o) {
     for (int i = 0; i < n; ++i) {
       const double t = monotonic() - t0;
       if (evs[i].data.fd == sfd) {
-        running = false;
+        signalfd_siginfo si{};
+        if (::read(sfd, &si, sizeof si) != static_cast<ssize_t>(sizeof si)) continue;
+        if (si.ssi_signo == SIGUSR1) {
+          sim.injectFault(t, o.signal_fault);
+        } else if (si.ssi_signo == SIGUSR2) {
+          sim.clearFaults(t);
+        } else {
+          running = false;
+        }
       } else if (evs[i].data.fd == (*bus)->fd()) {
         can::CanFrame f;
         while ((*bus)->receive(f) == can_driver::RecvStatus::kFrame) {

@@ -98,11 +98,14 @@ class MotorSim {
   /// Events since the last call (moved out).
   std::vector<SimEvent> drainEvents();
 
+  /// Fault injection at run time (pecman-motor-sim: SIGUSR1 / SIGUSR2), the
+  /// same as the scheduled "fault KIND" / "clear" events.
+  void injectFault(double t, can::native::FaultCode code);
+  void clearFaults(double t);
+
  private:
   void log(double t, std::string text);
   void runSchedule(double t);
-  void injectFault(double t, can::native::FaultCode code);
-  void clearFaults(double t);
   void onNative(double t, const can::Decoded& d);
   void onODrive(double t, const can::Decoded& d);
   void checkTimeout(double t);

@@ -298,6 +298,17 @@ void runScenario(Probe& p, const std::string& name) {
                               [&] { return p.world.controllerHeartbeatT(); }, sp.motor_timeout,
                               [pid] { ::kill(pid, SIGCONT); }});
   }
+  if (name == "motor-fault") {
+    // --trigger-cmd puts the controller into fault (e.g. kill -USR1 <pecman-motor-sim>);
+    // the reset's ClearFaults command clears it, --recover-cmd (optional) runs before that.
+    if (p.opt.trigger_cmd.empty()) return p.fail("motor-fault needs --trigger-cmd (e.g. 'kill -USR1 <motor-sim pid>')");
+    double t = 0.0;
+    const auto sh = [&p](const std::string& cmd) {
+      if (!cmd.empty() && std::system(cmd.c_str()) != 0) p.fail("command failed: " + cmd);
+    };
+    return tripLatchReset(p, {kReasonMotorFault, "motor_fault", [&] { t = p.now(); sh(p.opt.trigger_cmd); },
+                              [&] { return t; }, 2.0 / p.cfg.control.rate_hz, [&] { sh(p.opt.recover_cmd); }});
+  }
   if (name == "bus-down") {
     if (p.opt.trigger_cmd.empty() || p.opt.recover_cmd.empty()) return p.fail("bus-down needs --trigger-cmd and --recover-cmd");
     double t_up = 0.0;
@@ -358,7 +369,7 @@ void runScenario(Probe& p, const std::string& name) {
 const std::vector<std::string>& scenarioNames() {
   static const std::vector<std::string> names = {
       "drive-straight", "drive-curve", "odrive-startup", "central-lost", "plan-stale", "pose-stale",
-      "motor-lost", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
+      "motor-lost", "motor-fault", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
   return names;
 }
 

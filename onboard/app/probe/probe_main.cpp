@@ -19,14 +19,15 @@ using namespace pecman;
 const char* const kUsage =
     "usage: pecman-onboard-probe --config FILE [--robot NAME] --scenario NAME [options]\n"
     "  scenarios: drive-straight drive-curve odrive-startup central-lost plan-stale pose-stale\n"
-    "             motor-lost bus-down external scan-zone obstacles latency coord\n"
+    "             motor-lost motor-fault bus-down external scan-zone obstacles latency coord\n"
     "  --slack S          allowed lateness beyond each deadline [s] (default 0.1)\n"
     "  --start-timeout S  until the robot must drive (default 30)\n"
     "  --repeat N         latency: cycles (default 20)\n"
     "  --latency-source external|central   latency: what triggers (default external)\n"
     "  --domain-id N      DDS domain (default: the config's / ROS_DOMAIN_ID)\n"
     "  --motor-pid PID    motor-lost: the pecman-motor-sim to SIGSTOP / SIGCONT\n"
-    "  --trigger-cmd CMD --recover-cmd CMD   bus-down: take the bus down / up\n"
+    "  --trigger-cmd CMD --recover-cmd CMD   bus-down: take the bus down / up;\n"
+    "                     motor-fault: put the controller into fault (recover optional)\n"
     "  --log FILE [--log-iface IFACE]        every frame seen, candump -l format\n"
     "  --verbose\n";
 

@@ -16,15 +16,15 @@ if(TARGET pecman::dds AND TARGET pecman::dds_testing)
   add_dependencies(security_dds_test pecman-security-peer)
 
   if(TARGET pecman-onboard AND TARGET pecman-motor-sim AND TARGET pecman::onboard_probe)
-    pecman_add_dds_test(security_onboard_test
-      SOURCES security_onboard_test.cpp
+    pecman_add_dds_test(onboard_faults_test
+      SOURCES onboard_faults_test.cpp
       DEPS pecman::onboard_probe pecman::dds_testing
       TIMEOUT 120)
-    target_compile_definitions(security_onboard_test PRIVATE
+    target_compile_definitions(onboard_faults_test PRIVATE
       PECMAN_ONBOARD_BIN="$<TARGET_FILE:pecman-onboard>"
       PECMAN_MOTOR_SIM_BIN="$<TARGET_FILE:pecman-motor-sim>"
       PECMAN_FAULTS_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-    add_dependencies(security_onboard_test pecman-onboard pecman-motor-sim)
+    add_dependencies(onboard_faults_test pecman-onboard pecman-motor-sim)
   endif()
 endif()
 

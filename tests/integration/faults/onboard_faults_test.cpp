@@ -1,9 +1,13 @@
-// The real pecman-onboard under DDS Security: pecman-onboard (identity
-// robot1) and pecman-motor-sim on a unix CAN bus, the in-process probe
-// (onboard/app/probe; identity "probe" = central + world rights) plays the
-// rest of the system. Secured, the robot drives its plan; a probe without
-// credentials cannot make it move (no plan, no heartbeat gets through) and
-// reads no /robot1/estop_state.
+// The real pecman-onboard with pecman-motor-sim on a unix CAN bus, the
+// in-process probe (onboard/app/probe) playing the rest of the system.
+// DDS Security: pecman-onboard has identity robot1, the probe "probe"
+// (central + world rights). Secured, the robot drives its plan; a probe
+// without credentials cannot make it move (no plan, no heartbeat gets
+// through) and reads no /robot1/estop_state.
+// Motor-controller fault: SIGUSR1 puts pecman-motor-sim into fault; the
+// onboard must send zero velocity within two control periods, report
+// MOTOR_FAULT in /robot1/estop_state, stay latched, and drive again after a
+// reset (whose ClearFaults command clears the simulated fault).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -64,7 +68,7 @@ int waitExit(pid_t pid, double timeout) {
 
 const fs::path kPki = fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki";
 
-class SecuredOnboard : public ::testing::Test {
+class OnboardFaults : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const std::string cmd = "flock '" + kPki.string() + ".lock' '" + PECMAN_SOURCE_DIR + "/tools/pecman' pki --out '" +
@@ -94,7 +98,7 @@ class SecuredOnboard : public ::testing::Test {
 
   // The shipped onboard.yaml + unix bus + test domain + dds.security (relative
   // to the config file's directory, as a deployment would write it).
-  std::string writeConfig() {
+  std::string writeConfig(bool secured, const std::string& profile) {
     std::string yaml = slurp(std::string(PECMAN_SOURCE_DIR) + "/config/onboard.yaml");
     const auto replace = [&](const std::string& from, const std::string& to) {
       const auto at = yaml.find(from);
@@ -102,7 +106,9 @@ class SecuredOnboard : public ::testing::Test {
       if (at != std::string::npos) yaml.replace(at, from.size(), to);
     };
     replace("bus: socketcan:can0", "bus: unix:" + (dir_ / "{robot}-can").string());
-    replace("  # domain_id: 0", "  domain_id: " + std::to_string(domain_) + "\n  security:\n    enclave: pki/enclaves/{robot}");
+    replace("  # domain_id: 0", "  domain_id: " + std::to_string(domain_) +
+                                  (secured ? "\n  security:\n    enclave: pki/enclaves/{robot}" : ""));
+    replace("profile: pecman", "profile: " + profile);
     replace("realtime: auto", "realtime: off");
     fs::create_directory_symlink(kPki, dir_ / "pki");
     const std::string path = (dir_ / "onboard.yaml").string();
@@ -110,14 +116,16 @@ class SecuredOnboard : public ::testing::Test {
     return path;
   }
 
-  // Runs the probe scenario against the secured onboard; probe_enclave "" = no security.
-  probe::ProbeReport run(const std::string& probe_enclave, double start_timeout) {
-    const std::string cfg_path = writeConfig();
+  // Runs a probe scenario; probe_enclave "" = no security for the probe.
+  probe::ProbeReport run(bool secured, const std::string& probe_enclave, const std::string& scenario,
+                         double start_timeout, const std::string& profile = "pecman") {
+    const std::string cfg_path = writeConfig(secured, profile);
     auto cfg = app::loadConfig(cfg_path);
     EXPECT_TRUE(cfg.ok()) << (cfg.ok() ? "" : cfg.error().message);
     if (!cfg) return {};
-    EXPECT_TRUE(cfg->dds_security.has_value());
-    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--command-timeout", "0.5"},
+    EXPECT_EQ(cfg->dds_security.has_value(), secured);
+    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile, "--command-timeout", "0.5",
+                  "--signal-fault", "overtemperature"},
                  (dir_ / "motor_sim.log").string());
     probe::ProbeOptions o;
     o.cfg = *cfg;
@@ -127,7 +135,12 @@ class SecuredOnboard : public ::testing::Test {
       f.enclave = (kPki / "enclaves" / probe_enclave).string();
       o.cfg.dds_security = f;
     }
-    o.scenario = "drive-straight";
+    o.scenario = scenario;
+    // An ODrive axis reports its error only in its next heartbeat (every
+    // 0.1 s), which the probe's deadline (trigger + two control periods)
+    // does not include.
+    o.slack = profile == "odrive" ? 0.25 : 0.1;
+    o.trigger_cmd = "kill -USR1 " + std::to_string(sim_);
     o.domain_id = domain_;
     o.start_timeout = start_timeout;
     std::thread starter([&] {
@@ -148,19 +161,35 @@ class SecuredOnboard : public ::testing::Test {
   pid_t onboard_ = -1;
 };
 
-TEST_F(SecuredOnboard, DrivesThePlanFromASecuredCentral) {
-  const probe::ProbeReport r = run("probe", 40.0);
+TEST_F(OnboardFaults, SecuredDrivesThePlanFromASecuredCentral) {
+  const probe::ProbeReport r = run(true, "probe", "drive-straight", 40.0);
   EXPECT_TRUE(r.ok);
   for (const auto& f : r.failures) ADD_FAILURE() << f;
 }
 
-TEST_F(SecuredOnboard, UnsecuredPeerCannotMakeItDrive) {
-  const probe::ProbeReport r = run("", 8.0);
+TEST_F(OnboardFaults, SecuredUnsecuredPeerCannotMakeItDrive) {
+  const probe::ProbeReport r = run(true, "", "drive-straight", 8.0);
   EXPECT_FALSE(r.ok) << "the robot drove on plans from a participant without credentials";
   ASSERT_FALSE(r.failures.empty());
   EXPECT_NE(r.failures.front().find("did not start driving"), std::string::npos) << r.failures.front();
   EXPECT_NE(r.failures.front().find("estop_state: never received"), std::string::npos)
       << "an unsecured participant read /robot1/estop_state: " << r.failures.front();
+}
+
+TEST_F(OnboardFaults, MotorControllerFaultStopsReportsLatchesAndResets) {
+  const probe::ProbeReport r = run(false, "", "motor-fault", 30.0);
+  for (const auto& f : r.failures) ADD_FAILURE() << f;
+  EXPECT_TRUE(r.ok);
+  const std::string sim_log = slurp(dir_ / "motor_sim.log");
+  EXPECT_NE(sim_log.find("fault injected: "), std::string::npos) << sim_log;
+  EXPECT_NE(sim_log.find("faults cleared"), std::string::npos) << "the reset did not clear the controller's fault";
+  EXPECT_NE(slurp(dir_ / "onboard.log").find("motor"), std::string::npos);
+}
+
+TEST_F(OnboardFaults, ODriveAxisErrorStopsReportsLatchesAndResets) {
+  const probe::ProbeReport r = run(false, "", "motor-fault", 30.0, "odrive");
+  for (const auto& f : r.failures) ADD_FAILURE() << f;
+  EXPECT_TRUE(r.ok);
 }
 
 }  // namespace

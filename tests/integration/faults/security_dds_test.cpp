@@ -175,6 +175,7 @@ class DdsSecurity : public ::testing::Test {
   Tally collect(const dds::Reader<T>& reader, double limit = 20.0) {
     Tally t;
     const auto t0 = Clock::now();
+    double first = -1.0;  // [s] first legitimate sample after the publishers started
     const auto running = [&] {
       for (auto& p : peers_) {
         int st = 0;
@@ -191,10 +192,12 @@ class DdsSecurity : public ::testing::Test {
       auto n = reader.take([&](const T& m, const dds::SampleInfo&) {
         const double tag = tagOf(m);
         (tag == kLegitTag ? t.legit : tag == kRogueTag ? t.rogue : t.other)++;
+        if (tag == kLegitTag && first < 0.0) first = std::chrono::duration<double>(Clock::now() - t0).count();
       });
       EXPECT_TRUE(n.ok());
     }
-    std::printf("received: %d legitimate, %d from the attacker, %d other\n", t.legit, t.rogue, t.other);
+    std::printf("received: %d legitimate (first %.2f s after the publishers started), %d from the attacker, %d other\n",
+                t.legit, first, t.rogue, t.other);
     return t;
   }
 
@@ -245,6 +248,18 @@ TEST_F(DdsSecurity, SecuredPlansArriveAtTheSecuredRobot) {
   auto rd = dds::Reader<msg::idl::Path>::create(pp, "/robot1/plan", dds::qos::plan());
   ASSERT_TRUE(rd.ok()) << rd.error().message;
   const std::size_t p = startPeer("path", "/robot1/plan", kLegitTag, enclave("central"), 4.0);
+  const Tally t = collect(*rd);
+  EXPECT_EQ(peerExit(p), 0);
+  EXPECT_GE(t.legit, 5);
+}
+
+TEST_F(DdsSecurity, UnsecuredBaselinePlansArrive) {
+  // Security is opt-in: without dds.security both sides talk as before
+  // (and this case gives the unsecured time to the first sample).
+  dds::Participant pp = participant("");
+  auto rd = dds::Reader<msg::idl::Path>::create(pp, "/robot1/plan", dds::qos::plan());
+  ASSERT_TRUE(rd.ok()) << rd.error().message;
+  const std::size_t p = startPeer("path", "/robot1/plan", kLegitTag, "", 4.0);
   const Tally t = collect(*rd);
   EXPECT_EQ(peerExit(p), 0);
   EXPECT_GE(t.legit, 5);
