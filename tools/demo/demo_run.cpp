@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "tools/demo/demo_render.hpp"
@@ -185,7 +186,7 @@ bool Run::checkExits() {
     if (c.expected_exit) continue;
     const std::string how = c.exit_signal ? std::string("was killed by ") + strsignal(c.exit_signal)
                                           : "exited with status " + std::to_string(c.exit_code);
-    failure_ = c.spec.name + " (pid of " + c.spec.argv[0] + ") " + how + " unexpectedly; last lines of " +
+    failure_ = c.spec.name + " (" + c.spec.argv[0] + ") " + how + " unexpectedly; last lines of " +
                c.spec.log_path + ":\n" + tailOfFile(c.spec.log_path, 20);
     return false;
   }
@@ -223,6 +224,62 @@ void Run::sampleRss() {
   }
 }
 
+/// One 50 ms step of the supervision loop; a value ends the run with that status.
+std::optional<int> Run::step() {
+  if (!tick(0.05)) {
+    facts_.end_reason = interrupted_ ? "interrupted" : "process failed: " + failure_.substr(0, failure_.find(';'));
+    if (!interrupted_) std::fprintf(stderr, "pecman-demo: error: %s\n", failure_.c_str());
+    return interrupted_ ? 130 : 1;
+  }
+  const double t = monoNow() - t_go_;
+  const ObserverView v = observer_->view();
+  for (FaultState& f : faults_) {
+    if (!f.fired && t >= f.spec.at) fireFault(f);
+    if (f.fired && !f.finished) measureFault(f, v);
+  }
+  if (!failure_.empty()) {
+    facts_.end_reason = "fault injection failed: " + failure_;
+    std::fprintf(stderr, "pecman-demo: error: %s\n", failure_.c_str());
+    return 1;
+  }
+  if (!faults_.empty() && terminalFaultsDone()) {
+    say("fault measurements done (the fleet stays stopped by design); stopping");
+    facts_.end_reason = "fault test done";
+    return 0;
+  }
+  if (o_.auto_reset) operatorResets(v);
+  progress(v, false);
+  if (o_.patrol) {
+    patrol(v);
+    if (t >= o_.time_limit) {
+      progress(v, true);
+      facts_.end_reason = "patrol done";
+      return 0;
+    }
+    return std::nullopt;
+  }
+  bool all = true;
+  for (const RobotView& r : v.robots) all = all && r.reached_t > 0;
+  bool faults_done = true;
+  for (const FaultState& f : faults_) faults_done = faults_done && f.finished;
+  if (all && faults_done && all_reached_at_ < 0) {
+    all_reached_at_ = monoNow();
+    progress(v, true);
+    say("every robot reached its goal after %.1f s", t);
+  }
+  if (all_reached_at_ > 0 && monoNow() - all_reached_at_ >= 1.0) {
+    facts_.end_reason = "all reached";
+    return 0;
+  }
+  if (t >= o_.time_limit) {
+    progress(v, true);
+    say("time limit (%.0f s) reached before every robot reached its goal", o_.time_limit);
+    facts_.end_reason = "time limit";
+    return 3;
+  }
+  return std::nullopt;
+}
+
 int Run::exec() {
   if (auto s = setup(); !s) {
     std::fprintf(stderr, "pecman-demo: error: %s\n", s.error().message.c_str());
@@ -243,64 +300,9 @@ int Run::exec() {
     if (!interrupted_) std::fprintf(stderr, "pecman-demo: error: %s\n", s.error().message.c_str());
     return finish(interrupted_ ? 130 : 1);
   }
-  int status = 0;
-  for (;;) {
-    if (!tick(0.05)) {
-      facts_.end_reason = interrupted_ ? "interrupted" : "process failed: " + failure_.substr(0, failure_.find(';'));
-      if (!interrupted_) std::fprintf(stderr, "pecman-demo: error: %s\n", failure_.c_str());
-      status = interrupted_ ? 130 : 1;
-      break;
-    }
-    const double t = monoNow() - t_go_;
-    const ObserverView v = observer_->view();
-    for (FaultState& f : faults_) {
-      if (!f.fired && t >= f.spec.at) fireFault(f);
-      if (f.fired && !f.finished) measureFault(f, v);
-    }
-    if (!failure_.empty()) {
-      facts_.end_reason = "fault injection failed: " + failure_;
-      std::fprintf(stderr, "pecman-demo: error: %s\n", failure_.c_str());
-      status = 1;
-      break;
-    }
-    if (!faults_.empty() && terminalFaultsDone()) {
-      say("fault measurements done (the fleet stays stopped by design); stopping");
-      facts_.end_reason = "fault test done";
-      break;
-    }
-    if (o_.auto_reset) operatorResets(v);
-    progress(v, false);
-    if (o_.patrol) {
-      patrol(v);
-      if (t >= o_.time_limit) {
-        progress(v, true);
-        facts_.end_reason = "patrol done";
-        break;
-      }
-      continue;
-    }
-    bool all = true;
-    for (const RobotView& r : v.robots) all = all && r.reached_t > 0;
-    bool faults_done = true;
-    for (const FaultState& f : faults_) faults_done = faults_done && f.finished;
-    if (all && faults_done && all_reached_at_ < 0) {
-      all_reached_at_ = monoNow();
-      progress(v, true);
-      say("every robot reached its goal after %.1f s", t);
-    }
-    if (all_reached_at_ > 0 && monoNow() - all_reached_at_ >= 1.0) {
-      facts_.end_reason = "all reached";
-      break;
-    }
-    if (t >= o_.time_limit) {
-      progress(v, true);
-      say("time limit (%.0f s) reached before every robot reached its goal", o_.time_limit);
-      facts_.end_reason = "time limit";
-      status = 3;
-      break;
-    }
-  }
-  return finish(status);
+  std::optional<int> status;
+  while (!status) status = step();
+  return finish(*status);
 }
 
 int renderOnly(const DemoOptions& o) {

@@ -132,12 +132,19 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
       return;
     }
     case FaultSpec::Kind::kKillOnboard: {
+      // Moving again: >= 0.3 m from where it was 1 s after the new onboard's
+      // first heartbeat (by then the coasting after the kill is over).
       const RobotView& r = v.robots[i];
       if (!f.result.contains("onboard_up_after_s") && r.robot_hb_t > f.t_real + 0.05) {
         f.result["onboard_up_after_s"] = r.robot_hb_t - f.t_real;
+        f.settle_at = monoNow() + 1.0;
+      }
+      if (f.settle_at > 0 && !f.settled && monoNow() >= f.settle_at) {
+        f.settled = true;
+        f.pos_settled[i] = r.pose.position();
       }
       const double moved = (r.pose.position() - f.pos_settled[i]).norm();
-      if (f.result.contains("onboard_up_after_s") && (moved > 0.3 || r.reached_t > 0)) {
+      if (f.settled && (moved >= 0.3 || r.reached_t > 0)) {
         f.result["moving_again_after_s"] = age;
         f.result["pass"] = true;
         f.finished = true;
@@ -149,10 +156,24 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
     case FaultSpec::Kind::kStartCentral:
     case FaultSpec::Kind::kRestartCentral:
     case FaultSpec::Kind::kContMotor: {
-      if (!f.result.contains("heartbeat_after_s") && v.central_hb_t > f.t_real) f.result["heartbeat_after_s"] = v.central_hb_t - f.t_real;
-      bool resumed = true;
-      for (const RobotView& r : v.robots) resumed = resumed && (r.reached_t > 0 || !r.estop_active);
-      if (resumed && age > 0.5) {
+      // Resumed: central beats again (a beat 0.3 s after the fault is the new
+      // one's) and every robot is unlatched and has driven >= 0.3 m since
+      // 1 s after that beat (or is at its goal).
+      const bool central_fault = f.spec.kind != FaultSpec::Kind::kContMotor;
+      if (f.settle_at < 0 && (!central_fault || v.central_hb_t > f.t_real + 0.3)) {
+        if (central_fault) f.result["heartbeat_after_s"] = v.central_hb_t - f.t_real;
+        f.settle_at = monoNow() + 1.0;
+      }
+      if (f.settle_at > 0 && !f.settled && monoNow() >= f.settle_at) {
+        f.settled = true;
+        for (std::size_t k = 0; k < v.robots.size(); ++k) f.pos_settled[k] = v.robots[k].pose.position();
+      }
+      bool resumed = f.settled;
+      for (std::size_t k = 0; k < v.robots.size() && resumed; ++k) {
+        const RobotView& r = v.robots[k];
+        resumed = r.reached_t > 0 || (!r.estop_active && (r.pose.position() - f.pos_settled[k]).norm() >= 0.3);
+      }
+      if (resumed) {
         f.result["fleet_resumed_after_s"] = age;
         f.result["pass"] = true;
         f.finished = true;

@@ -3,6 +3,7 @@
 
 #include <cstdarg>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct FaultState {
   double t_mono = -1.0, t_real = -1.0;
   std::vector<core::Vec2> pos_settled;  // kill-central: positions 0.5 s after the kill
   bool settled = false;
+  double settle_at = -1.0;              // restart faults: monotonic time to take pos_settled
   nlohmann::json result;
 };
 
@@ -42,6 +44,7 @@ class Run {
   core::Result<void> waitReady();
   std::string missingReadiness(const ObserverView& v, std::string* culprit) const;
   bool tick(double timeout_s);
+  std::optional<int> step();
   bool checkExits();
   void fireFault(FaultState& f);
   void measureFault(FaultState& f, const ObserverView& v);
