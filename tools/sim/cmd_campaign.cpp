@@ -219,6 +219,18 @@ int cmdCampaignMerge(int argc, char** argv) {
   }
   if (out.empty()) throw CliError("missing required option --out DIR");
   if (inputs.empty()) throw CliError("give at least one input directory");
+  // Shards of one campaign share its settings; rows made with other options
+  // must not be mixed into one table.
+  std::string settings;
+  for (const std::string& in : inputs) {
+    std::ifstream sf(in + "/campaign.settings");
+    std::string line;
+    if (!std::getline(sf, line)) continue;  // older directories have none
+    if (settings.empty()) settings = line;
+    if (line != settings) {
+      throw CliError(in + " was made with " + line + ", the others with " + settings);
+    }
+  }
   std::map<std::string, cp::TrialRow> merged;
   for (const std::string& in : inputs) {
     auto rows = cp::readCsv(in + "/trials.csv");
@@ -229,6 +241,7 @@ int cmdCampaignMerge(int argc, char** argv) {
   std::vector<cp::TrialRow> sorted;
   for (auto& [id, r] : merged) sorted.push_back(std::move(r));
   std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.key < y.key; });
+  if (!settings.empty()) std::ofstream(out + "/campaign.settings", std::ios::trunc) << settings << "\n";
   {
     std::ofstream f(out + "/trials.csv");
     f << cp::csvHeader() << "\n";

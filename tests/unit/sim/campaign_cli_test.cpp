@@ -143,6 +143,13 @@ TEST_F(CampaignCliTest, BadOptionsAreNamed) {
     EXPECT_EQ(r.code, 2) << b.args << "\n" << r.output;
     EXPECT_NE(r.output.find(b.says), std::string::npos) << b.args << "\n" << r.output;
   }
+  ASSERT_EQ(sim(campaign("p10", "--trials 1 --jobs 1")).code, 0);
+  ASSERT_EQ(sim("campaign --scenarios office --pedestrians 3 --no-timing --no-plots --trials 1 --jobs 1 --out " +
+                (root_ / "p3").string()).code, 0);
+  SimRun mixed = sim("campaign-merge --no-plots --out " + (root_ / "mixed").string() + " " +
+                     (root_ / "p10").string() + " " + (root_ / "p3").string());
+  EXPECT_EQ(mixed.code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("pedestrians=3"), std::string::npos) << mixed.output;
   SimRun m = sim("campaign-merge --out " + (root_ / "m").string() + " " + (root_ / "nothing").string());
   EXPECT_NE(m.code, 0);
   EXPECT_NE(m.output.find("nothing"), std::string::npos) << m.output;
