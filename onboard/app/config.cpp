@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -331,10 +332,21 @@ core::Result<OnboardConfig> parseConfig(std::string_view yaml, std::string_view 
 }
 
 core::Result<OnboardConfig> loadConfig(const std::string& path, const ConfigOverrides& ov) {
+  // A directory opens like a file and reads as nothing; a 0-byte file is a
+  // truncated or unwritten config (an empty *document* still means "all defaults").
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return core::makeError(path + ": is a directory, expected a YAML config file");
+  }
   std::ifstream in(path);
   if (!in) return core::makeError(path + ": cannot read the config file");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) return core::makeError(path + ": read error");
+  if (ss.str().empty()) {
+    return core::makeError(path + ": the config file is empty (expected at least robot.name; "
+                                  "write '{}' for all defaults)");
+  }
   return parseConfig(ss.str(), path, ov);
 }
 

@@ -25,10 +25,12 @@ _fuzz_run_one() {  # _fuzz_run_one NAME SECONDS
   mkdir -p "$out/corpus" "$out/artifacts"
   local seeds=("$ROOT/tests/fuzz/corpus/$name")
   [ -d "$ROOT/tests/fuzz/regressions/$name" ] && seeds+=("$ROOT/tests/fuzz/regressions/$name")
-  # -timeout: one input may take 10 s at most (a hang is a finding);
+  # -timeout: one input may take 30 s at most (a hang is a finding; legitimately
+  # heavy inputs such as a 100 km x 100 km walls map take ~2 s under ASan, and
+  # 10 s flagged them on the loaded 2-core host);
   # -rss_limit_mb: a run above 2 GiB is a finding (memory blow-up).
   local rc=0
-  nice -n 10 "$bin" -max_total_time="$secs" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+  nice -n 10 "$bin" -max_total_time="$secs" -print_final_stats=1 -timeout=30 -rss_limit_mb=2048 \
     -artifact_prefix="$out/artifacts/" "$out/corpus" "${seeds[@]}" >"$out/log.txt" 2>&1 || rc=$?
   echo "$rc" >"$out/rc"
 }

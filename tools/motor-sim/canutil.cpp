@@ -10,7 +10,10 @@
 // before --count frames.
 #include <poll.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -99,9 +102,22 @@ int main(int argc, char** argv) {
     if (a == "--bus" && has_value) {
       spec = argv[++i];
     } else if (a == "--count" && has_value) {
-      count = std::strtol(argv[++i], nullptr, 10);
+      const char* v = argv[++i];
+      char* end = nullptr;
+      errno = 0;
+      count = std::strtol(v, &end, 10);
+      if (end == v || *end != '\0' || errno != 0 || count < 0) {
+        std::fprintf(stderr, "pecman-canutil: --count expects a whole number >= 0 (0: no limit), got '%s'\n", v);
+        return 2;
+      }
     } else if (a == "--timeout" && has_value) {
-      timeout = std::strtod(argv[++i], nullptr);
+      const char* v = argv[++i];
+      char* end = nullptr;
+      timeout = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !std::isfinite(timeout) || timeout < 0.0) {
+        std::fprintf(stderr, "pecman-canutil: --timeout expects seconds >= 0 (0: none), got '%s'\n", v);
+        return 2;
+      }
     } else if (a == "--profile" && has_value) {
       profile = argv[++i];
     } else if (cmd == "send" && a.rfind("--", 0) != 0) {
@@ -116,8 +132,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (spec.empty() || (cmd != "dump" && cmd != "send")) {
-    std::fputs(kUsage, stderr);
+  if (cmd != "dump" && cmd != "send") {
+    std::fprintf(stderr, "pecman-canutil: unknown command '%s' (expected dump or send)\n%s", cmd.c_str(), kUsage);
+    return 2;
+  }
+  if (spec.empty()) {
+    std::fprintf(stderr, "pecman-canutil: %s needs --bus SPEC\n%s", cmd.c_str(), kUsage);
     return 2;
   }
   auto bus = can_driver::openCanBus(spec);

@@ -2,6 +2,8 @@
 // {robot} templates, and that every error names the key (and line).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "onboard/app/cli.hpp"
@@ -137,6 +139,23 @@ TEST(AppConfig, BadRobotOverrideIsBlamedOnTheOption) {
   auto c = parseConfig("", "t.yaml", ov);
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.error().message.find("(from --robot)"), std::string::npos) << c.error().message;
+}
+
+// Bad-input finding (tests/integration/cli): `--config DIR` and a 0-byte file
+// were accepted as "all defaults" (robot1 on socketcan:can0).
+TEST(AppConfig, DirectoryAndZeroByteFileAreRefused) {
+  const std::string dir = ::testing::TempDir();
+  auto d = loadConfig(dir);
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().message, dir + ": is a directory, expected a YAML config file");
+  const std::string empty = ::testing::TempDir() + "app_config_test_empty.yaml";
+  { std::ofstream(empty, std::ios::trunc); }
+  auto e = loadConfig(empty);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message.find(empty + ": the config file is empty"), std::string::npos) << e.error().message;
+  { std::ofstream(empty, std::ios::trunc) << "{}\n"; }
+  EXPECT_TRUE(loadConfig(empty).ok());
+  std::remove(empty.c_str());
 }
 
 TEST(AppConfig, MissingFileIsNamed) {

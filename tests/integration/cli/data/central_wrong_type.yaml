@@ -1,0 +1,2 @@
+# robots must be a list of maps
+robots: robot1

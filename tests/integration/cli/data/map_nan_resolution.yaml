@@ -1,0 +1,3 @@
+image: garbage.pgm
+resolution: .nan
+origin: [0.0, 0.0, 0.0]

@@ -1,0 +1,5 @@
+robot:
+  name: robot1
+can:
+  bus: unix:/tmp/pecman-cli-test-bus
+  profile: canopen

@@ -1,0 +1,3 @@
+robot:
+  name: robot1
+  radius: .nan

@@ -1,0 +1,4 @@
+robot:
+  name: robot1
+follower:
+  lookahead_time: [1, 2]

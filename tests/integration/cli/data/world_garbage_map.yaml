@@ -1,0 +1,5 @@
+world:
+  map: garbage_map.yaml
+robots:
+  - name: robot1
+    drive: cmd_vel

@@ -1,0 +1,5 @@
+world:
+  walls: garbage.walls
+robots:
+  - name: robot1
+    drive: cmd_vel

@@ -1,0 +1,5 @@
+world:
+  walls: no-such-file.walls
+robots:
+  - name: robot1
+    drive: cmd_vel
