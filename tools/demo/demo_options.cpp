@@ -39,7 +39,7 @@ OUT/demo.png, OUT/demo.mp4, every process's log (OUT/logs) and the records.
                         restart-central@T, kill-onboard:ROBOT@T (SIGKILL, then
                         started again), stop-motor:ROBOT@T (SIGSTOP),
                         cont-motor:ROBOT@T; T in seconds after the fleet started
-  --fault-hold S        kill-central: check the robots stay stopped this long (3)
+  --fault-hold S        kill-central / stop-motor: measure and check this long (3)
   --grace S             SIGTERM -> SIGKILL at shutdown (5)
   --video-fps F         animation playback rate (12)
   --frame-period S      simulated seconds per animation frame (0.25)
@@ -47,9 +47,12 @@ OUT/demo.png, OUT/demo.mp4, every process's log (OUT/logs) and the records.
   --patrol              soak mode: every robot shuttles between its start and goal
                         (new goals on /ROBOT/goal_pose) until the time limit; exit 0
   --render-only         only draw demo.png / demo.mp4 from the files of an earlier run in OUT
-Exit status: 0 every robot reached its goal and every process stopped cleanly;
-1 a process failed (named, with the tail of its log); 2 bad command line;
-3 time limit before every robot reached its goal; 130 interrupted.
+A kill-central (stop-motor) fault without a later start/restart-central
+(cont-motor) ends the run once measured ("fault test done", metrics.json faults[]).
+Exit status: 0 every robot reached its goal (or the fault test / patrol ended)
+and every process stopped cleanly; 1 a process failed or did not start (named,
+with the tail of its log); 2 bad command line; 3 time limit before every robot
+reached its goal; 130 interrupted (SIGINT/SIGTERM: every process is stopped).
 )";
 
 }  // namespace

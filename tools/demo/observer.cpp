@@ -171,7 +171,9 @@ void Observer::Impl::onMarkers() {
         const auto& b = mk.points._buffer[p + 1];
         w.push_back(core::Segment{core::Vec2(a.x, a.y), core::Vec2(b.x, b.y)});
       }
-      if (w.size() == last_walls.size()) continue;  // walls only grow: same count = same set
+      // Known walls only grow within a central run, so the count changes with the set
+      // (a restarted central starting over at the same count would be missed).
+      if (w.size() == last_walls.size()) continue;
       last_walls = w;
       const double t = realNow();
       {
