@@ -24,7 +24,7 @@ endforeach()
 if(TARGET pecman-world AND TARGET pecman-onboard AND TARGET pecman::dds_testing)
   pecman_add_dds_test(bad_topics_test
     SOURCES bad_topics_test.cpp
-    DEPS pecman::dds pecman::msg pecman::dds_testing
+    DEPS pecman::dds pecman::msg pecman::dds_testing pecman::test_process
     TIMEOUT 180)
   target_compile_definitions(bad_topics_test PRIVATE PECMAN_WORLD_EXE="$<TARGET_FILE:pecman-world>"
                              PECMAN_ONBOARD_EXE="$<TARGET_FILE:pecman-onboard>")

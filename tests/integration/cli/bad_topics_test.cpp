@@ -26,30 +26,22 @@
 #include "shared/msg/dds/endpoint.hpp"
 #include "shared/msg/dds/qos.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
 namespace pecman {
 namespace {
 
+pid_t spawn(const std::vector<std::string>& args, const std::string& log,
+            const std::vector<std::string>& extra_env = {}) {
+  return pecman::test_support::spawnLogged(args, log, extra_env);
+}
+
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
 
 bool alive(pid_t pid) {
   int st = 0;

@@ -8,7 +8,7 @@ if(TARGET pecman::dds AND TARGET pecman::dds_testing)
 
   pecman_add_dds_test(security_dds_test
     SOURCES security_dds_test.cpp
-    DEPS pecman::dds pecman::dds_testing
+    DEPS pecman::dds pecman::dds_testing pecman::test_process
     TIMEOUT 120)
   target_compile_definitions(security_dds_test PRIVATE
     PECMAN_SECURITY_PEER_BIN="$<TARGET_FILE:pecman-security-peer>"
@@ -18,7 +18,7 @@ if(TARGET pecman::dds AND TARGET pecman::dds_testing)
   if(TARGET pecman-onboard AND TARGET pecman-motor-sim AND TARGET pecman::onboard_probe)
     pecman_add_dds_test(onboard_faults_test
       SOURCES onboard_faults_test.cpp
-      DEPS pecman::onboard_probe pecman::dds_testing
+      DEPS pecman::onboard_probe pecman::dds_testing pecman::test_process
       TIMEOUT 120)
     target_compile_definitions(onboard_faults_test PRIVATE
       PECMAN_ONBOARD_BIN="$<TARGET_FILE:pecman-onboard>"

@@ -27,11 +27,18 @@
 
 #include "onboard/app/probe/probe.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
 namespace pecman::onboard {
 namespace {
+
+using pecman::test_support::waitExit;
+pid_t spawn(const std::vector<std::string>& args, const std::string& log,
+            const std::vector<std::string>& extra_env = {}) {
+  return pecman::test_support::spawnLogged(args, log, extra_env);
+}
 
 namespace fs = std::filesystem;
 
@@ -40,30 +47,6 @@ std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-int waitExit(pid_t pid, double timeout) {
-  const auto t0 = std::chrono::steady_clock::now();
-  for (;;) {
-    int st = 0;
-    if (::waitpid(pid, &st, WNOHANG) == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(timeout)) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
 }
 
 const fs::path kPki = fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki";

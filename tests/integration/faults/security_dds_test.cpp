@@ -28,11 +28,18 @@
 #include "shared/msg/dds/security_config.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "shared/msg/types.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
 namespace pecman {
 namespace {
+
+using pecman::test_support::waitExit;
+pid_t spawn(const std::vector<std::string>& args, const std::string& log,
+            const std::vector<std::string>& extra_env = {}) {
+  return pecman::test_support::spawnLogged(args, log, extra_env);
+}
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -64,34 +71,6 @@ void makePki(const fs::path& dir, bool always = false) {
 fs::path pkiDir() { return fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki"; }
 fs::path roguePkiDir() { return fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki-rogue"; }
 std::string enclave(const std::string& name) { return (pkiDir() / "enclaves" / name).string(); }
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-int waitExit(pid_t pid, double timeout) {
-  const auto t0 = Clock::now();
-  for (;;) {
-    int st = 0;
-    if (::waitpid(pid, &st, WNOHANG) == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    if (Clock::now() - t0 > std::chrono::duration<double>(timeout)) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &st, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
 
 double tagOf(const msg::idl::Path& m) { return m.poses._length > 0 ? m.poses._buffer[0].pose.position.x : -1.0; }
 double tagOf(const msg::idl::CoordCommand& m) { return m.target.x; }

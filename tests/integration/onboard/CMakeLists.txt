@@ -4,7 +4,7 @@
 if(TARGET pecman-onboard AND TARGET pecman-motor-sim)
   pecman_add_dds_test(onboard_integration_test
     SOURCES onboard_integration_test.cpp
-    DEPS pecman::onboard_probe pecman::dds_testing
+    DEPS pecman::onboard_probe pecman::dds_testing pecman::test_process
     TIMEOUT 120)
   target_compile_definitions(onboard_integration_test PRIVATE
     PECMAN_ONBOARD_BIN="$<TARGET_FILE:pecman-onboard>"

@@ -31,46 +31,20 @@
 
 #include "onboard/app/probe/probe.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
 namespace pecman::onboard {
 namespace {
 
-namespace fs = std::filesystem;
-
+using pecman::test_support::waitExit;
 pid_t spawn(const std::vector<std::string>& args, const std::string& log,
             const std::vector<std::string>& extra_env = {}) {
-  std::vector<char*> envp;
-  for (char** e = environ; *e; ++e) envp.push_back(*e);
-  for (const auto& e : extra_env) envp.push_back(const_cast<char*>(e.c_str()));
-  envp.push_back(nullptr);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  return pecman::test_support::spawnLogged(args, log, extra_env);
 }
 
-// Waits up to timeout for pid; returns its exit status (-1 if it did not exit).
-int waitExit(pid_t pid, double timeout, double* took = nullptr) {
-  const auto t0 = std::chrono::steady_clock::now();
-  for (;;) {
-    int st = 0;
-    if (::waitpid(pid, &st, WNOHANG) == pid) {
-      if (took) *took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    }
-    if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(timeout)) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
+namespace fs = std::filesystem;
 
 std::string slurp(const std::string& p) {
   std::ifstream in(p);

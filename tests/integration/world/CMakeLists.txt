@@ -3,7 +3,7 @@
 # to pecman-motor-sim on a unix CAN bus for drive: can.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(pecman_world_test_support STATIC world_test_support.cpp)
-target_link_libraries(pecman_world_test_support PUBLIC pecman::dds_testing PRIVATE pecman::warnings)
+target_link_libraries(pecman_world_test_support PUBLIC pecman::dds_testing pecman::test_process PRIVATE pecman::warnings)
 
 pecman_add_dds_test(world_cmd_vel_test
   SOURCES world_cmd_vel_test.cpp

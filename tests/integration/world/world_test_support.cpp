@@ -15,21 +15,14 @@
 #include <stdexcept>
 
 #include "shared/msg/dds/testing/test_domain.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
 namespace pecman::worldtest {
 
 Child::Child(const std::vector<std::string>& argv, const std::string& log_path) : log_path_(log_path) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  if (::posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
-  posix_spawn_file_actions_destroy(&fa);
+  pid_ = test_support::spawnLogged(argv, log_path);
   if (pid_ > 0) pidfd_ = ::pidfd_open(pid_, 0);
 }
 

@@ -19,7 +19,7 @@ std::vector<TrialKey> keys(int n) {
 }
 
 TrialRow work(const TrialKey& k) {
-  if (k.seed == 3) std::raise(SIGSEGV);
+  if (k.seed == 3) std::raise(SIGKILL);  // uncatchable, also under sanitizers
   if (k.seed == 5) ::pause();  // hangs until killed
   if (k.seed == 7) throw std::runtime_error("bad trial");
   if (k.seed == 8) ::_exit(3);
@@ -51,7 +51,7 @@ void expectRows(const std::map<std::uint64_t, TrialRow>& rows, int n) {
     switch (seed) {
       case 3:
         EXPECT_EQ(r.status, "crash");
-        EXPECT_NE(r.note.find("signal 11"), std::string::npos) << r.note;
+        EXPECT_NE(r.note.find("signal 9"), std::string::npos) << r.note;
         break;
       case 5:
         EXPECT_EQ(r.status, "timeout");
