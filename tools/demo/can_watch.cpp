@@ -34,6 +34,7 @@ core::Result<std::unique_ptr<CanWatch>> CanWatch::open(const std::vector<std::st
   w->motor_hb_.assign(buses.size(), -1.0);
   w->last_estop_.assign(buses.size(), -1.0);
   w->last_estop_active_.assign(buses.size(), false);
+  w->last_reasons_.assign(buses.size(), 0);
   w->onsets_.resize(buses.size());
   w->thread_ = std::thread([p = w.get()] { p->run(); });
   return w;
@@ -72,9 +73,13 @@ void CanWatch::run() {
         if (f.id > can::native::kIdHeartbeat && f.id <= can::native::kIdHeartbeat + 15) {
           motor_hb_[i] = t;
         } else if (auto es = can::native::decodeEStop(f)) {
-          if (es->active && (!last_estop_active_[i] || t - last_estop_[i] > 0.1)) {
+          // An onset also when an active e-stop gains a reason (a motor lost
+          // while already latched for something else).
+          const bool new_reason = es->active && (es->reasons & ~last_reasons_[i]) != 0;
+          if (es->active && (!last_estop_active_[i] || t - last_estop_[i] > 0.1 || new_reason)) {
             onsets_[i].push_back(EstopOnset{t, es->reasons});
           }
+          last_reasons_[i] = es->active ? es->reasons : 0;
           last_estop_active_[i] = es->active;
           last_estop_[i] = t;
         }

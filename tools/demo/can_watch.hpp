@@ -6,8 +6,8 @@
 //
 // Design: one thread ("demo-canwatch") blocks in epoll on the bus fds and an
 // eventfd for stop; per robot it keeps the newest motor heartbeat time and
-// the list of e-stop onsets (an EStop(active) frame after none for 0.1 s or
-// after an EStop(release)). Queries copy under a mutex from any thread.
+// the list of e-stop onsets (an EStop(active) frame after none for 0.1 s,
+// after an EStop(release), or one that adds a reason bit). Queries copy under a mutex from any thread.
 // Frames lost on a full unix socket queue (10 datagrams) are only missed
 // here; the onboard repeats EStop every tick while latched.
 #pragma once
@@ -51,6 +51,7 @@ class CanWatch {
   std::vector<double> last_estop_;
   std::vector<bool> last_estop_active_;
   std::vector<std::vector<EstopOnset>> onsets_;
+  std::vector<std::uint16_t> last_reasons_;
   std::uint64_t frames_ = 0;
 };
 

@@ -111,8 +111,10 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
       if (age < o_.fault_hold) return;
       double lat = -1.0;
       std::uint32_t reasons = 0;
+      // The first frame after the fault that names the motor (the robot may
+      // already have been latched for another reason on a loaded host).
       for (const EstopOnset& e : can_->onsets(i)) {
-        if (e.t >= f.t_mono) {
+        if (e.t >= f.t_mono && (e.reasons & kMotorLostBit)) {
           lat = e.t - f.t_mono;
           reasons = e.reasons;
           break;
