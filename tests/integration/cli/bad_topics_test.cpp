@@ -33,10 +33,7 @@ extern char** environ;
 namespace pecman {
 namespace {
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& log,
-            const std::vector<std::string>& extra_env = {}) {
-  return pecman::test_support::spawnLogged(args, log, extra_env);
-}
+using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -113,7 +110,7 @@ TEST_F(BadTopics, WorldSurvivesBadCmdVelAndStillDrives) {
   const fs::path cfg = dir_ / "world.yaml";
   std::ofstream(cfg) << "world: {scenario: office, seed: 4}\npedestrians: {count: 0}\n"
                         "robots:\n  - name: robot1\n    drive: cmd_vel\n";
-  pid_ = spawn({PECMAN_WORLD_EXE, "--config", cfg.string(), "--domain", std::to_string(domain_), "--quiet"},
+  pid_ = spawnLogged({PECMAN_WORLD_EXE, "--config", cfg.string(), "--domain", std::to_string(domain_), "--quiet"},
                (dir_ / "log.txt").string());
   ASSERT_GT(pid_, 0);
   auto cmd = must(dds::Writer<msg::idl::Twist>::create(*pp_, "/robot1/cmd_vel", dds::qos::defaults()));
@@ -163,7 +160,7 @@ TEST_F(BadTopics, OnboardSurvivesBadSamplesOnEveryTopic) {
   replace("realtime: auto", "realtime: off");
   const fs::path cfg = dir_ / "onboard.yaml";
   std::ofstream(cfg) << yaml;
-  pid_ = spawn({PECMAN_ONBOARD_EXE, "--config", cfg.string()}, (dir_ / "log.txt").string());
+  pid_ = spawnLogged({PECMAN_ONBOARD_EXE, "--config", cfg.string()}, (dir_ / "log.txt").string());
   ASSERT_GT(pid_, 0);
   auto beat = must(dds::Reader<msg::idl::Heartbeat>::create(*pp_, "/robot1/heartbeat", dds::qos::heartbeat()));
   ASSERT_TRUE(waitFor(beat, [](const auto&) { return true; }, 20s)) << "no heartbeat from pecman-onboard";

@@ -35,10 +35,7 @@ namespace pecman::onboard {
 namespace {
 
 using pecman::test_support::waitExit;
-pid_t spawn(const std::vector<std::string>& args, const std::string& log,
-            const std::vector<std::string>& extra_env = {}) {
-  return pecman::test_support::spawnLogged(args, log, extra_env);
-}
+using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
 
@@ -107,7 +104,7 @@ class OnboardFaults : public ::testing::Test {
     EXPECT_TRUE(cfg.ok()) << (cfg.ok() ? "" : cfg.error().message);
     if (!cfg) return {};
     EXPECT_EQ(cfg->dds_security.has_value(), secured);
-    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile, "--command-timeout", "0.5",
+    sim_ = spawnLogged({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile, "--command-timeout", "0.5",
                   "--signal-fault", "overtemperature"},
                  (dir_ / "motor_sim.log").string());
     probe::ProbeOptions o;
@@ -128,7 +125,7 @@ class OnboardFaults : public ::testing::Test {
     o.start_timeout = start_timeout;
     std::thread starter([&] {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      onboard_ = spawn({PECMAN_ONBOARD_BIN, "--config", cfg_path}, (dir_ / "onboard.log").string());
+      onboard_ = spawnLogged({PECMAN_ONBOARD_BIN, "--config", cfg_path}, (dir_ / "onboard.log").string());
     });
     probe::ProbeReport r = probe::runProbe(o);
     starter.join();

@@ -36,10 +36,7 @@ namespace pecman {
 namespace {
 
 using pecman::test_support::waitExit;
-pid_t spawn(const std::vector<std::string>& args, const std::string& log,
-            const std::vector<std::string>& extra_env = {}) {
-  return pecman::test_support::spawnLogged(args, log, extra_env);
-}
+using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -135,7 +132,7 @@ class DdsSecurity : public ::testing::Test {
                                      std::to_string(duration)};
     if (!enclave_dir.empty()) args.insert(args.end(), {"--enclave", enclave_dir});
     if (listen) args.push_back("--listen");
-    p.pid = spawn(args, p.log);
+    p.pid = spawnLogged(args, p.log);
     EXPECT_GT(p.pid, 0);
     peers_.push_back(p);
     return peers_.size() - 1;

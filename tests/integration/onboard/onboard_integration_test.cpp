@@ -39,10 +39,7 @@ namespace pecman::onboard {
 namespace {
 
 using pecman::test_support::waitExit;
-pid_t spawn(const std::vector<std::string>& args, const std::string& log,
-            const std::vector<std::string>& extra_env = {}) {
-  return pecman::test_support::spawnLogged(args, log, extra_env);
-}
+using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
 
@@ -111,7 +108,7 @@ class OnboardIntegration : public ::testing::Test {
     // --command-timeout 0.5: a motor simulator starved by a loaded CI host
     // would otherwise fire its 100 ms command watchdog (an ODrive axis error,
     // i.e. a motor fault e-stop); the onboard side is what these tests check.
-    sim_ = spawn({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile,
+    sim_ = spawnLogged({PECMAN_MOTOR_SIM_BIN, "--bus", cfg->can_bus, "--profile", profile,
                   "--command-timeout", "0.5"},
                  (dir_ / "motor_sim.log").string());
     EXPECT_GT(sim_, 0);
@@ -131,7 +128,7 @@ class OnboardIntegration : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       std::vector<std::string> args{PECMAN_ONBOARD_BIN, "--config", cfg_path};
       if (!robot.empty()) args.insert(args.end(), {"--robot", robot});
-      onboard_ = spawn(args, (dir_ / "onboard.log").string());
+      onboard_ = spawnLogged(args, (dir_ / "onboard.log").string());
     });
     probe::ProbeReport r = probe::runProbe(o);
     starter.join();
@@ -206,7 +203,7 @@ TEST_F(OnboardIntegration, SystemdReadyWatchdogStopping) {
   std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", sock.c_str());
   ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
   const std::string cfg = writeConfig("pecman");
-  onboard_ = spawn({PECMAN_ONBOARD_BIN, "--config", cfg}, (dir_ / "onboard.log").string(),
+  onboard_ = spawnLogged({PECMAN_ONBOARD_BIN, "--config", cfg}, (dir_ / "onboard.log").string(),
                    {"NOTIFY_SOCKET=" + sock, "WATCHDOG_USEC=200000"});
   ASSERT_GT(onboard_, 0);
   std::vector<std::string> got;
