@@ -28,11 +28,10 @@
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/support/process.hpp"
 
-extern char** environ;
-
 namespace pecman {
 namespace {
 
+using pecman::test_support::slurp;
 using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
@@ -57,13 +56,6 @@ int terminate(pid_t pid, std::chrono::seconds timeout = 5s) {
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
   return -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 template <class T>

@@ -29,22 +29,14 @@
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/support/process.hpp"
 
-extern char** environ;
-
 namespace pecman::onboard {
 namespace {
 
 using pecman::test_support::waitExit;
+using pecman::test_support::slurp;
 using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 const fs::path kPki = fs::path(PECMAN_FAULTS_BINARY_DIR) / "pki";
 

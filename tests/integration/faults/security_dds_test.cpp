@@ -30,12 +30,11 @@
 #include "shared/msg/types.hpp"
 #include "tests/integration/support/process.hpp"
 
-extern char** environ;
-
 namespace pecman {
 namespace {
 
 using pecman::test_support::waitExit;
+using pecman::test_support::slurp;
 using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
@@ -43,13 +42,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kLegitTag = 1.0;
 constexpr double kRogueTag = 66.0;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // ./tools/pecman pki into dir, under a lock (ctest runs cases in parallel);
 // skipped when an earlier case already ran it with this version of the tool,

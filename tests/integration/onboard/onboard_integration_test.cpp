@@ -33,22 +33,14 @@
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/support/process.hpp"
 
-extern char** environ;
-
 namespace pecman::onboard {
 namespace {
 
 using pecman::test_support::waitExit;
+using pecman::test_support::slurp;
 using pecman::test_support::spawnLogged;
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class OnboardIntegration : public ::testing::Test {
  protected:

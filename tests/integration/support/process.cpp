@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 extern char** environ;
@@ -43,6 +45,13 @@ int waitExit(pid_t pid, double timeout_s, double* took_s) {
     if (Clock::now() - t0 > std::chrono::duration<double>(timeout_s)) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace pecman::test_support

@@ -20,4 +20,7 @@ pid_t spawnLogged(const std::vector<std::string>& args, const std::string& log,
 /// (optional) receives the time it took.
 int waitExit(pid_t pid, double timeout_s, double* took_s = nullptr);
 
+/// The whole file as text (empty if it cannot be read: a missing log).
+std::string slurp(const std::string& path);
+
 }  // namespace pecman::test_support
