@@ -234,35 +234,6 @@ void Planner::rewireCascade(NodeId root) {
   }
 }
 
-bool Planner::improveParent(NodeId v) {
-  if (!tree_.alive(v) || !tree_.inMain(v) || v == goal_node_) return false;
-  const Vec2 pv = tree_.pos(v);
-  const NodeId cur = tree_.parent(v);
-  NodeId best = kNoNode;
-  double best_cost = tree_.cost(v) - params_.rewireGain();
-  tree_.forNear(pv, params_.step, [&](NodeId b, double d2) {
-    if (b == cur || b == v || !tree_.inMain(b)) return;
-    const double c = tree_.cost(b) + std::sqrt(d2);
-    if (c < best_cost && segmentClear(pv, tree_.pos(b))) {
-      best_cost = c;
-      best = b;
-    }
-  });
-  if (best == kNoNode) return false;
-  tree_.reparent(v, best);
-  tree_.setCost(v, tree_.cost(best) + tree_.len(v));
-  tree_.setEpoch(v, static_cast<std::uint32_t>(map_.size()));
-  tree_.propagateBelow(v);
-  return true;
-}
-
-void Planner::improvePath() {
-  // After a repair the robot's path often runs through a subtree that was
-  // just re-rooted: let each of its nodes, from the goal end towards the
-  // robot, take a cheaper parent if one is free. Costs stay exact.
-  for (auto it = path_.nodes.rbegin(); it != path_.nodes.rend(); ++it) improveParent(*it);
-}
-
 void Planner::pushImprovements(std::vector<NodeId>& seeds) {
   // Restored nodes make routes cheap again: push the improvement outwards
   // (a neighbour v gets u as parent if that lowers its cost), like the

@@ -56,6 +56,8 @@ struct Params {
   double swift_radius = 10.0;   ///< Swift scans edges within this distance of the path [m]
   int cascade_budget = 256;     ///< nodes the rewiring cascade visits after a reconnection
 
+  bool operator==(const Params&) const = default;
+
   /// Empty if valid, else a message naming the first bad field.
   core::Result<void> validate() const;
   double rewireGain() const { return rewire_min_gain * step; }

@@ -104,6 +104,18 @@ class Planner {
   Planner(const Params& params, core::WallMap known, Vec2 goal, core::Rng& rng,
           const core::Clock* clock = nullptr);
 
+  /// A copy that samples from `rng` and repairs with `strategy`. For a
+  /// planner that has done nothing since construction (the initial tree does
+  /// not depend on the strategy): the copy then is exactly the planner
+  /// constructed with that strategy, provided `rng` is in the state this
+  /// planner's generator was left in by the construction.
+  Planner cloneWith(Strategy strategy, core::Rng& rng) const {
+    Planner copy(*this);
+    copy.params_.strategy = strategy;
+    copy.rng_ = &rng;
+    return copy;
+  }
+
   /// Why `goal` cannot be planned to in `map` with `params`, or empty.
   static core::Result<void> goalError(const Params& params, const core::WallMap& map, Vec2 goal);
 
@@ -170,6 +182,7 @@ class Planner {
   // repair.cpp
   void scanAllPending(RepairReport& rep);
   void scanNearPath(const Path& path, RepairReport& rep);
+  void updateWallFlags();
   bool checkEdgeAgainst(NodeId n, std::uint32_t first_wall, RepairReport& rep);
   void cutStatic(NodeId n, RepairReport& rep);
   void deleteNodeInWall(NodeId n, RepairReport& rep);
@@ -188,6 +201,7 @@ class Planner {
   int fallbackSamples(Vec2 robot);
   void rewireCascade(NodeId root);
   bool improveParent(NodeId v);
+  double lazyCost(NodeId n);  // improvePath's exact on-demand cost (improve.cpp)
   void improvePath();
   void pushImprovements(std::vector<NodeId>& seeds);
   bool attachToBestParent(NodeId n);
@@ -201,6 +215,11 @@ class Planner {
   Tree tree_;
   NodeId goal_node_ = kNoNode;
   std::uint32_t global_epoch_ = 0;
+  // Swift: the tree cells within flag_margin_ of walls [0, flagged_walls_)
+  // are flagged (Tree::flagCellsNear); nodes elsewhere cannot conflict with
+  // a known wall, so the near-path scan skips them.
+  double flag_margin_ = 0.0;
+  std::size_t flagged_walls_ = 0;
   double gamma_ = 1.0;
 
   Path path_;
@@ -224,6 +243,17 @@ class Planner {
   };
   std::vector<Candidate> cand_;
   std::vector<NodeId> scratch_;
+  // improvePath's deferred cost propagation (improve.cpp). Per-slot marks:
+  // dirty[n] == call: n improved in this call (its own cost exact, its
+  // subtree's stale); memo_gen[n] == gen: memo_cost[n] is n's exact cost.
+  struct Lazy {
+    std::vector<std::uint32_t> dirty, memo_gen;
+    std::vector<double> memo_cost;
+    std::vector<std::uint8_t> memo_derived;
+    std::vector<NodeId> chain, improved;
+    std::uint32_t call = 0, gen = 0;
+    bool any_dirty = false;
+  } lazy_;
   std::vector<NodeId> near_ids_;
   std::vector<double> search_dist_;   // hot-node search scratch, valid where stamp_ matches
   std::vector<NodeId> search_from_;

@@ -71,10 +71,29 @@ void Planner::scanAllPending(RepairReport& rep) {
   global_epoch_ = size;
 }
 
+void Planner::updateWallFlags() {
+  // A node conflicts with a wall only if the wall is within clearance + its
+  // edge length of it; edges never exceed maxEdge(). The margin grows with
+  // some slack so that a longer edge rarely forces re-flagging every wall.
+  const double need = params_.clearance + tree_.maxEdge() + 1e-6;
+  if (need > flag_margin_) {
+    flag_margin_ = need + 0.25 * params_.step;
+    tree_.clearCellFlags();
+    flagged_walls_ = 0;
+  }
+  for (; flagged_walls_ < map_.size(); ++flagged_walls_) tree_.flagCellsNear(map_.wall(flagged_walls_), flag_margin_);
+}
+
 void Planner::scanNearPath(const Path& path, RepairReport& rep) {
+  // Swift: every node within swift_radius of the path whose edge (or
+  // position) conflicts with a known wall is cut. Epochs only cache "checked
+  // clean against walls [0, epoch)", so nodes in cells no wall comes near
+  // are skipped without touching them: the same cuts, in the same order.
   const auto size = static_cast<std::uint32_t>(map_.size());
+  updateWallFlags();
   scratch_.clear();
-  tree_.forNearPolyline(path.points, params_.swift_radius, [&](NodeId n) { scratch_.push_back(n); });
+  tree_.forNearPolyline(
+      path.points, params_.swift_radius, [&](NodeId n) { scratch_.push_back(n); }, /*flagged_only=*/true);
   for (NodeId n : scratch_) {
     if (!tree_.alive(n)) continue;
     const std::uint32_t checked = std::max(global_epoch_, tree_.epoch(n));

@@ -21,6 +21,8 @@
 // Not thread-safe; one planner owns one tree.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -157,8 +159,14 @@ class Tree {
   /// segments, so a long path with a wide radius costs about one pass over
   /// its neighbourhood instead of one pass per segment. Uses the tree's
   /// scratch marks: not reentrant (f must not call it).
+  /// With flagged_only, cells without a flag (see flagCellsNear) are skipped.
   template <class F>
-  void forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const;
+  void forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f, bool flagged_only = false) const;
+  /// Per-cell flags the owner sets for its own filtering (the planner flags
+  /// the cells near known walls): every cell with a point within `margin`
+  /// of `s` is flagged. clear() keeps the flags.
+  void flagCellsNear(const core::Segment& s, double margin);
+  void clearCellFlags() { std::fill(cell_flag_.begin(), cell_flag_.end(), 0); }
   /// Nearest live node with tree id `tree_id`, or kNoNode.
   NodeId nearestIn(const Vec2& p, std::int32_t tree_id) const;
   /// Largest edge length currently in the tree is at most this (grows only).
@@ -204,13 +212,15 @@ class Tree {
   // Scratch marks of forNearPolyline (cells, nodes), valid when == mark_.
   mutable std::vector<std::uint32_t> cell_mark_, node_mark_;
   mutable std::uint32_t mark_ = 0;
+  std::vector<std::uint8_t> cell_flag_;  // sized with cells_ (flagCellsNear)
   std::size_t live_ = 0;
   double max_edge_ = 0.0;
   std::int32_t last_subtree_id_ = 0;
 };
 
 template <class F>
-void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const {
+void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f, bool flagged_only) const {
+  if (flagged_only && cell_flag_.size() != cells_.size()) return;  // nothing flagged yet
   if (cell_mark_.size() != cells_.size()) cell_mark_.assign(cells_.size(), 0);
   if (node_mark_.size() < nodes_.size()) node_mark_.resize(nodes_.size(), 0);
   if (++mark_ == 0) {  // wrapped: reset the marks
@@ -219,6 +229,7 @@ void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const 
     mark_ = 1;
   }
   const double r2 = r * r;
+  const double half_diag = 0.5 * cell_ * std::sqrt(2.0) * (1.0 + 1e-9) + 1e-12;
   auto take = [&](NodeId id) {
     if (node_mark_[id] == mark_) return;
     node_mark_[id] = mark_;
@@ -231,14 +242,20 @@ void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f) const 
     for (int cy = y0; cy <= y1; ++cy) {
       for (int cx = x0; cx <= x1; ++cx) {
         const std::size_t idx = static_cast<std::size_t>(cy) * nx_ + cx;
-        if (cell_mark_[idx] == mark_ || cells_[idx].empty()) continue;
+        if (cell_mark_[idx] == mark_ || cells_[idx].empty() || (flagged_only && cell_flag_[idx] == 0)) continue;
         const double lx = bounds_.min.x() + cx * cell_, ly = bounds_.min.y() + cy * cell_;
+        // A cell whose centre is farther than r + half its diagonal holds no
+        // node within r: one distance instead of four corners and a test
+        // per node (most cells of a segment's bounding box are such cells).
+        const double dc = core::pointSegmentDistance(Vec2(lx + 0.5 * cell_, ly + 0.5 * cell_), seg);
+        if (dc > r + half_diag) continue;
         // The distance to a segment is convex: its maximum over the cell is
         // at a corner.
-        const bool whole = core::pointSegmentDistance2(Vec2(lx, ly), seg) <= r2 &&
-                           core::pointSegmentDistance2(Vec2(lx + cell_, ly), seg) <= r2 &&
-                           core::pointSegmentDistance2(Vec2(lx, ly + cell_), seg) <= r2 &&
-                           core::pointSegmentDistance2(Vec2(lx + cell_, ly + cell_), seg) <= r2;
+        const bool whole = dc + half_diag < r ||
+                           (core::pointSegmentDistance2(Vec2(lx, ly), seg) <= r2 &&
+                            core::pointSegmentDistance2(Vec2(lx + cell_, ly), seg) <= r2 &&
+                            core::pointSegmentDistance2(Vec2(lx, ly + cell_), seg) <= r2 &&
+                            core::pointSegmentDistance2(Vec2(lx + cell_, ly + cell_), seg) <= r2);
         if (whole) {
           cell_mark_[idx] = mark_;
           for (const Entry& e : cells_[idx]) take(e.id);

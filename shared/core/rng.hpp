@@ -16,6 +16,7 @@ __extension__ using Uint128 = unsigned __int128;
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) { reseed(seed); }
+  bool operator==(const Rng&) const = default;  ///< same state: same sequence from here
 
   void reseed(std::uint64_t seed) {
     std::uint64_t x = seed;

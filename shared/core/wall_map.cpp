@@ -65,7 +65,13 @@ Result<std::uint32_t> WallMap::addWall(const Segment& s) {
 }
 
 bool WallMap::segmentClearBrute(const Segment& q, double radius, std::uint32_t first_wall) const {
+  // Walls whose boxes miss the query box grown by the radius cannot be
+  // closer (the same exact pre-test as the grid path below).
+  const double qx0 = std::min(q.a.x(), q.b.x()) - radius, qx1 = std::max(q.a.x(), q.b.x()) + radius;
+  const double qy0 = std::min(q.a.y(), q.b.y()) - radius, qy1 = std::max(q.a.y(), q.b.y()) + radius;
   for (std::size_t i = first_wall; i < walls_.size(); ++i) {
+    const Box& wb = boxes_[i];
+    if (wb.min.x() > qx1 || wb.max.x() < qx0 || wb.min.y() > qy1 || wb.max.y() < qy0) continue;
     if (segmentsCloserThan(q, walls_[i], radius)) return false;
   }
   return true;

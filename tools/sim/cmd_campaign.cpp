@@ -174,8 +174,10 @@ int cmdCampaign(int argc, char** argv) {
     return "ok " + std::to_string(counts["ok"]) + ", crash " + std::to_string(counts["crash"]) +
            ", timeout " + std::to_string(counts["timeout"]) + ", error " + std::to_string(counts["error"]);
   };
+  // Each worker process gets its own copy (fork) of the empty cache.
+  sim::PlannerCache cache;
   const bool completed = cp::runTrials(
-      keys, [&](const cp::TrialKey& k) { return cp::runCampaignTrial(k, base, timing); },
+      keys, [&](const cp::TrialKey& k) { return cp::runCampaignTrial(k, base, timing, &cache); },
       [&](const cp::TrialRow& row) {
         std::fputs((cp::toCsv(row) + "\n").c_str(), f);
         std::fflush(f);

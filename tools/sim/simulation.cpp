@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tools/sim/planner_cache.hpp"
 #include "tools/sim/simulation_agent.hpp"
 
 namespace pecman::sim {
 
 using core::Vec2;
 
-Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::Clock* clock)
+Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::Clock* clock,
+                       PlannerCache* cache)
     : scenario_(std::move(scenario)), config_(config), clock_(clock), world_rng_(config.seed) {
   core::Stopwatch sw(clock_);
   planner::Params p = config_.planner;
@@ -24,7 +26,8 @@ Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::C
     auto a = std::make_unique<Agent>(static_cast<int>(i), scenario_.starts[i], scenario_.goals[i],
                                      scenario_.walls.walls(), config_.wall_cell, seeds.next());
     // The building is unknown: every agent starts with an empty map.
-    a->planner = std::make_unique<planner::Planner>(p, core::WallMap(bounds), a->goal, a->rng, clock_);
+    a->planner = cache ? cache->make(p, bounds, a->goal, a->rng, clock_)
+                       : std::make_unique<planner::Planner>(p, core::WallMap(bounds), a->goal, a->rng, clock_);
     agents_.push_back(std::move(a));
   }
   faults_ = std::make_unique<FaultInjector>(config_.faults, agents_.size(), config_.seed);

@@ -29,6 +29,8 @@
 
 namespace pecman::sim {
 
+class PlannerCache;
+
 struct SimConfig {
   planner::Strategy strategy = planner::Strategy::kLazyEager;
   bool shared = true;            ///< shared perception (false: independent)
@@ -98,7 +100,10 @@ struct Pedestrian {
 
 class Simulation {
  public:
-  Simulation(Scenario scenario, const SimConfig& config, const core::Clock* clock = nullptr);
+  /// `cache` (optional, outlives nothing: it is used here only) supplies the
+  /// agents' initial planners; results are the same with or without it.
+  Simulation(Scenario scenario, const SimConfig& config, const core::Clock* clock = nullptr,
+             PlannerCache* cache = nullptr);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -193,5 +193,52 @@ TEST(TreeTest, NearPolylineVisitsEachNodeWithinRadiusOnce) {
   }
 }
 
+TEST(TreeTest, FlaggedNearPolylineKeepsEveryNodeNearAFlaggedWallInOrder) {
+  // Swift's scan visits only flagged cells (near known walls). It must still
+  // visit every node near the path that is within the margin of a wall, and
+  // in the order of the unfiltered scan (the cuts then come out the same).
+  core::Rng rng(12);
+  for (double cell : {0.5, 1.3}) {
+    Tree t(core::Box{{0, 0}, {40, 30}}, cell);
+    std::vector<NodeId> ids;
+    for (int i = 0; i < 3000; ++i) ids.push_back(t.add(Vec2(rng.uniform(0, 40), rng.uniform(0, 30)), kMainTree));
+    std::vector<core::Segment> walls;
+    const double margin = 1.7;
+    for (int w = 0; w < 6; ++w) {
+      walls.push_back(core::Segment{Vec2(rng.uniform(0, 40), rng.uniform(0, 30)),
+                                    Vec2(rng.uniform(0, 40), rng.uniform(0, 30))});
+      t.flagCellsNear(walls.back(), margin);
+    }
+    for (int q = 0; q < 40; ++q) {
+      std::vector<Vec2> pts;
+      for (int k = 0; k < 6; ++k) pts.emplace_back(rng.uniform(0, 40), rng.uniform(0, 30));
+      const double r = rng.uniform(1.0, 10.0);
+      std::vector<NodeId> all, flagged;
+      t.forNearPolyline(pts, r, [&](NodeId id) { all.push_back(id); });
+      t.forNearPolyline(pts, r, [&](NodeId id) { flagged.push_back(id); }, true);
+      // flagged is a subsequence of all ...
+      std::size_t j = 0;
+      for (NodeId id : all) {
+        if (j < flagged.size() && flagged[j] == id) ++j;
+      }
+      EXPECT_EQ(j, flagged.size()) << "not in the unfiltered order, query " << q;
+      // ... that holds every node within the margin of a wall.
+      const std::set<NodeId> got(flagged.begin(), flagged.end());
+      for (NodeId id : all) {
+        bool near_wall = false;
+        for (const auto& w : walls) near_wall = near_wall || core::pointSegmentDistance(t.pos(id), w) <= margin;
+        if (near_wall) {
+          EXPECT_TRUE(got.count(id)) << "node " << id << " near a wall was skipped";
+        }
+      }
+      EXPECT_LT(flagged.size(), all.size()) << "the filter should skip something here";
+    }
+    t.clearCellFlags();
+    std::size_t n = 0;
+    t.forNearPolyline({Vec2(0, 0), Vec2(40, 30)}, 5.0, [&](NodeId) { ++n; }, true);
+    EXPECT_EQ(n, 0u) << "no flags, nothing visited";
+  }
+}
+
 }  // namespace
 }  // namespace pecman::planner

@@ -2,6 +2,7 @@
 // every agent arrives, perception modes behave as named, the King layer plugs in.
 #include <gtest/gtest.h>
 
+#include "tools/sim/planner_cache.hpp"
 #include "tools/sim/result_json.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/sim/simulation.hpp"
@@ -11,7 +12,8 @@ namespace pecman::sim {
 namespace {
 
 TrialResult runTrial(const std::string& name, std::uint64_t seed, bool shared,
-                     planner::Strategy strategy, bool king = true, int pedestrians = 30) {
+                     planner::Strategy strategy, bool king = true, int pedestrians = 30,
+                     PlannerCache* cache = nullptr) {
   tools::WorldOptions w;
   w.scenario = name;
   w.seed = seed;
@@ -20,7 +22,7 @@ TrialResult runTrial(const std::string& name, std::uint64_t seed, bool shared,
   w.config.shared = shared;
   w.config.strategy = strategy;
   w.config.pedestrians = pedestrians;
-  Simulation sim(tools::buildScenario(w), w.config);
+  Simulation sim(tools::buildScenario(w), w.config, nullptr, cache);
   const auto layer = tools::makeCorridorLayer(w);
   sim.setCorridorLayer(layer.get());
   return sim.run();
@@ -32,6 +34,25 @@ TEST(SimulationTest, SameSeedBitIdenticalResult) {
   EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
   const auto c = runTrial("office", 4, true, planner::Strategy::kLazyEager);
   EXPECT_NE(toJson(a, false).dump(), toJson(c, false).dump());
+}
+
+TEST(SimulationTest, PlannerCacheGivesTheSameTrials) {
+  // The four cells of a (scenario, seed) share their initial trees through
+  // the cache; every trial must equal the one built from scratch.
+  PlannerCache cache;
+  for (const auto strategy : {planner::Strategy::kLazyEager, planner::Strategy::kSwift}) {
+    for (const bool shared : {false, true}) {
+      const auto fresh = runTrial("hospital", 2, shared, strategy);
+      const auto cached = runTrial("hospital", 2, shared, strategy, true, 30, &cache);
+      EXPECT_EQ(toJson(fresh, false).dump(), toJson(cached, false).dump())
+          << planner::toString(strategy) << (shared ? " shared" : " independent");
+    }
+  }
+  EXPECT_EQ(cache.misses(), 4u);  // one build per agent
+  EXPECT_EQ(cache.hits(), 12u);
+  // Another seed is another tree.
+  runTrial("hospital", 3, true, planner::Strategy::kLazyEager, true, 30, &cache);
+  EXPECT_EQ(cache.misses(), 8u);
 }
 
 struct Case {

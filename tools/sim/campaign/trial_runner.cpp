@@ -15,7 +15,8 @@ double processCpuMs() {
 
 }  // namespace
 
-TrialRow runCampaignTrial(const TrialKey& key, const tools::WorldOptions& base, bool timing) {
+TrialRow runCampaignTrial(const TrialKey& key, const tools::WorldOptions& base, bool timing,
+                          PlannerCache* cache) {
   const double cpu0 = timing ? processCpuMs() : 0.0;
   tools::WorldOptions w = base;
   w.scenario = key.scenario;
@@ -28,7 +29,7 @@ TrialRow runCampaignTrial(const TrialKey& key, const tools::WorldOptions& base, 
   w.config.strategy = *strategy;
   w.config.shared = key.mode == "shared";
   Scenario scenario = tools::buildScenario(w);
-  Simulation sim(std::move(scenario), w.config, timing ? &core::steadyClock() : nullptr);
+  Simulation sim(std::move(scenario), w.config, timing ? &core::steadyClock() : nullptr, cache);
   const auto layer = tools::makeCorridorLayer(w);
   sim.setCorridorLayer(layer.get());
   const TrialResult r = sim.run();

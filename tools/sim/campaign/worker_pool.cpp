@@ -25,6 +25,7 @@ struct Worker {
   int task_fd = -1;    // parent writes trial indices
   int result_fd = -1;  // parent reads rows
   long trial = -1;     // index of the running trial, -1 idle
+  long group = -1;     // the (scenario, seed) group it works on
   Clock::time_point deadline;
   std::string buffer;
 };
@@ -123,6 +124,44 @@ TrialRow failedRow(const TrialKey& key, const char* status, const std::string& n
   return r;
 }
 
+// Hands out trials so that one worker runs the trials of a (scenario, seed)
+// group one after the other (consecutive keys with the same scenario and
+// seed): its planner cache then builds the group's initial trees once. Whole
+// groups go to idle workers in key order; when none is left, a worker helps
+// with the rest of another group.
+class Dispenser {
+ public:
+  explicit Dispenser(const std::vector<TrialKey>& keys) {
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i == 0 || keys[i].scenario != keys[i - 1].scenario || keys[i].seed != keys[i - 1].seed) {
+        next_.push_back(i);
+        end_.push_back(i);
+      }
+      ++end_.back();
+    }
+  }
+  /// The next trial for a worker last on `group` (updated), or -1.
+  long take(long& group) {
+    if (group < 0 || next_[group] >= end_[group]) {
+      group = -1;
+      while (fresh_ < next_.size() && next_[fresh_] >= end_[fresh_]) ++fresh_;
+      if (fresh_ < next_.size()) {
+        group = static_cast<long>(fresh_++);
+      } else {
+        for (std::size_t g = 0; g < next_.size() && group < 0; ++g) {
+          if (next_[g] < end_[g]) group = static_cast<long>(g);
+        }
+        if (group < 0) return -1;
+      }
+    }
+    return static_cast<long>(next_[group]++);
+  }
+
+ private:
+  std::vector<std::size_t> next_, end_;  // per group: next trial, end
+  std::size_t fresh_ = 0;                // groups before it have been started
+};
+
 }  // namespace
 
 bool runTrials(const std::vector<TrialKey>& keys, const TrialFn& trial, const RowFn& on_row,
@@ -138,16 +177,18 @@ bool runTrials(const std::vector<TrialKey>& keys, const TrialFn& trial, const Ro
 
   const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(keys.size())));
   std::vector<Worker> workers(static_cast<std::size_t>(jobs));
-  std::size_t next = 0, done = 0;
+  std::size_t done = 0;
+  Dispenser dispenser(keys);
   bool ok = true;
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.trial_timeout_s));
   auto assign = [&](Worker& w) {
-    if (next >= keys.size() || g_stop) return;
+    if (g_stop) return;
     if (w.pid < 0 && !spawn(w, keys, trial, workers)) return;
-    w.trial = static_cast<long>(next);
+    const long next = dispenser.take(w.group);
+    if (next < 0) return;
+    w.trial = next;
     w.deadline = Clock::now() + timeout;
     if (!writeAll(w.task_fd, std::to_string(next) + "\n")) w.trial = -1;
-    ++next;
   };
   auto finish = [&](Worker& w, const TrialRow& row) {
     w.trial = -1;
