@@ -92,7 +92,10 @@ void Tree::link(NodeId child, NodeId parent) {
 }
 
 void Tree::flagCellsNear(const core::Segment& s, double margin) {
-  if (cell_flag_.size() != cells_.size()) cell_flag_.assign(cells_.size(), 0);
+  if (cell_flag_.size() != cells_.size()) {
+    cell_flag_.assign(cells_.size(), 0);
+    block_flag_.assign(block_count_.size(), 0);
+  }
   // A cell holds a point within margin of s iff its centre is within margin
   // plus half the cell diagonal (conservative by a hair).
   const double reach = margin + 0.5 * cell_ * std::sqrt(2.0) * (1.0 + 1e-9) + 1e-12;
@@ -101,7 +104,10 @@ void Tree::flagCellsNear(const core::Segment& s, double margin) {
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
       const Vec2 centre(bounds_.min.x() + (cx + 0.5) * cell_, bounds_.min.y() + (cy + 0.5) * cell_);
-      if (core::pointSegmentDistance(centre, s) <= reach) cell_flag_[static_cast<std::size_t>(cy) * nx_ + cx] = 1;
+      if (core::pointSegmentDistance(centre, s) <= reach) {
+        cell_flag_[static_cast<std::size_t>(cy) * nx_ + cx] = 1;
+        block_flag_[static_cast<std::size_t>(cy / kBlock) * bnx_ + cx / kBlock] = 1;
+      }
     }
   }
 }

@@ -166,7 +166,10 @@ class Tree {
   /// the cells near known walls): every cell with a point within `margin`
   /// of `s` is flagged. clear() keeps the flags.
   void flagCellsNear(const core::Segment& s, double margin);
-  void clearCellFlags() { std::fill(cell_flag_.begin(), cell_flag_.end(), 0); }
+  void clearCellFlags() {
+    std::fill(cell_flag_.begin(), cell_flag_.end(), 0);
+    std::fill(block_flag_.begin(), block_flag_.end(), 0);
+  }
   /// Nearest live node with tree id `tree_id`, or kNoNode.
   NodeId nearestIn(const Vec2& p, std::int32_t tree_id) const;
   /// Largest edge length currently in the tree is at most this (grows only).
@@ -206,13 +209,15 @@ class Tree {
   // Live-node counts per block of kBlock x kBlock cells, so nearest queries
   // far from every node skip empty regions quickly.
   static constexpr int kBlock = 8;
+  static_assert((kBlock & (kBlock - 1)) == 0, "forNearPolyline skips blocks with a bit mask");
   int bnx_ = 1, bny_ = 1;
   std::vector<std::uint32_t> block_count_;
   NodeId nearestScan(const Vec2& p, std::int32_t tree_id) const;
   // Scratch marks of forNearPolyline (cells, nodes), valid when == mark_.
   mutable std::vector<std::uint32_t> cell_mark_, node_mark_;
   mutable std::uint32_t mark_ = 0;
-  std::vector<std::uint8_t> cell_flag_;  // sized with cells_ (flagCellsNear)
+  std::vector<std::uint8_t> cell_flag_;   // sized with cells_ (flagCellsNear)
+  std::vector<std::uint8_t> block_flag_;  // per kBlock x kBlock block: a cell flagged
   std::size_t live_ = 0;
   double max_edge_ = 0.0;
   std::int32_t last_subtree_id_ = 0;
@@ -240,9 +245,14 @@ void Tree::forNearPolyline(const std::vector<Vec2>& pts, double r, F&& f, bool f
     const int x0 = cellX(std::min(seg.a.x(), seg.b.x()) - r), x1 = cellX(std::max(seg.a.x(), seg.b.x()) + r);
     const int y0 = cellY(std::min(seg.a.y(), seg.b.y()) - r), y1 = cellY(std::max(seg.a.y(), seg.b.y()) + r);
     for (int cy = y0; cy <= y1; ++cy) {
+      const std::size_t brow = static_cast<std::size_t>(cy / kBlock) * bnx_;
       for (int cx = x0; cx <= x1; ++cx) {
+        if (flagged_only && block_flag_[brow + cx / kBlock] == 0) {
+          cx |= kBlock - 1;  // on to the next block (kBlock is a power of two)
+          continue;
+        }
         const std::size_t idx = static_cast<std::size_t>(cy) * nx_ + cx;
-        if (cell_mark_[idx] == mark_ || cells_[idx].empty() || (flagged_only && cell_flag_[idx] == 0)) continue;
+        if ((flagged_only && cell_flag_[idx] == 0) || cell_mark_[idx] == mark_ || cells_[idx].empty()) continue;
         const double lx = bounds_.min.x() + cx * cell_, ly = bounds_.min.y() + cy * cell_;
         // A cell whose centre is farther than r + half its diagonal holds no
         // node within r: one distance instead of four corners and a test
