@@ -171,5 +171,35 @@ void BM_Morph(benchmark::State& state) {
 
 BENCHMARK(BM_Morph)->Arg(15)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Swift's near-path scan on a University-sized tree (160K nodes on 192 m):
+// all nodes within 10 m of a 250 m path (arg 0, the scan as it was, the
+// peer) against only those in cells near the 120 walls known so far (arg 1,
+// what Swift now visits; Planner::scanNearPath). Tree-level, no edge checks.
+void BM_NearPathScan(benchmark::State& state) {
+  const bool flagged = state.range(0) != 0;
+  core::Rng rng(5);
+  planner::Tree tree(core::Box{Vec2(0, 0), Vec2(192, 192)}, 0.5);
+  for (int i = 0; i < 160000; ++i) tree.add(Vec2(rng.uniform(0, 192), rng.uniform(0, 192)), planner::kMainTree);
+  for (int w = 0; w < 120; ++w) {
+    const Vec2 a(rng.uniform(5, 187), rng.uniform(5, 187));
+    const Vec2 b = rng.uniform() < 0.5 ? Vec2(a.x() + rng.uniform(1, 5), a.y()) : Vec2(a.x(), a.y() + rng.uniform(1, 5));
+    tree.flagCellsNear(core::Segment{a, b}, 2.5);
+  }
+  std::vector<Vec2> path{Vec2(10, 10)};
+  while (path.size() < 500) {  // a 0.5 m-step walk to the far corner
+    const Vec2 d = (Vec2(182, 182) - path.back()).normalized();
+    const Vec2 jitter(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+    path.push_back(path.back() + 0.5 * (d + jitter).normalized());
+  }
+  std::size_t visited = 0;
+  for (auto _ : state) {
+    visited = 0;
+    tree.forNearPolyline(path, 10.0, [&](planner::NodeId) { ++visited; }, flagged);
+    benchmark::DoNotOptimize(visited);
+  }
+  state.counters["nodes_visited"] = static_cast<double>(visited);
+}
+BENCHMARK(BM_NearPathScan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace pecman::bench

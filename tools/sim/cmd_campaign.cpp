@@ -3,11 +3,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "tools/sim/campaign/progress.hpp"
 #include "tools/sim/campaign/summary.hpp"
@@ -70,6 +72,38 @@ std::vector<std::string> scenarioList(const std::vector<std::string>& names) {
     }
   }
   return out;
+}
+
+// Appends this invocation to DIR/runs.csv (a campaign resumed over several
+// sessions keeps its true wall-clock) and returns the total over all lines.
+std::pair<double, int> recordRun(const std::string& dir, std::time_t started, double wall_s, std::size_t trials,
+                                 int jobs) {
+  const std::string path = dir + "/runs.csv";
+  const bool fresh = !std::filesystem::exists(path);
+  {
+    std::ofstream f(path, std::ios::app);
+    if (fresh) f << "started_utc,wall_s,trials,jobs\n";
+    char when[32];
+    std::tm tm{};
+    ::gmtime_r(&started, &tm);
+    std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    f << when << "," << wall_s << "," << trials << "," << jobs << "\n";
+  }
+  std::ifstream in(path);
+  std::string line;
+  double total = 0.0;
+  int runs = 0;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const auto c1 = line.find(',');
+    if (c1 == std::string::npos) continue;
+    try {
+      total += std::stod(line.substr(c1 + 1));
+      ++runs;
+    } catch (const std::exception&) {  // a hand-edited or cut line: not counted
+    }
+  }
+  return {total, runs};
 }
 
 void finishOutputs(const std::string& dir, const cp::RunInfo& info, bool plots) {
@@ -167,6 +201,7 @@ int cmdCampaign(int argc, char** argv) {
   std::FILE* f = std::fopen(csv.c_str(), "a");
   if (!f) throw std::runtime_error("cannot append to " + csv);
   const auto start = std::chrono::steady_clock::now();
+  const std::time_t started = std::time(nullptr);
   std::map<std::string, int> counts;
   std::size_t done = 0;
   cp::Progress progress(keys.size(), stderr);
@@ -191,6 +226,7 @@ int cmdCampaign(int argc, char** argv) {
   std::fclose(f);
   cp::RunInfo info;
   info.wall_clock_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::tie(info.wall_clock_total_s, info.runs) = recordRun(out, started, info.wall_clock_s, done, jobs);
   info.jobs = jobs;
   info.command = commandLine(argc, argv);
   info.machine = machine();

@@ -52,7 +52,8 @@ std::string trialsSummary(const fs::path& dir) {
   std::string out;
   for (std::string l; std::getline(in, l);) {
     if (l.find("\"command\"") != std::string::npos || l.find("\"machine\"") != std::string::npos ||
-        l.find("\"wall_clock_s\"") != std::string::npos || l.find("\"jobs\"") != std::string::npos) {
+        l.find("\"wall_clock_s\"") != std::string::npos || l.find("\"jobs\"") != std::string::npos ||
+        l.find("\"wall_clock_total_s\"") != std::string::npos || l.find("\"runs\"") != std::string::npos) {
       continue;
     }
     out += l + "\n";
@@ -119,6 +120,18 @@ TEST_F(CampaignCliTest, ResumeRunsOnlyWhatIsMissing) {
   EXPECT_NE(r.output.find("8 trials run"), std::string::npos) << r.output;
   EXPECT_EQ(sortedRows(root_ / "resumed" / "trials.csv"), sortedRows(root_ / "fresh" / "trials.csv"));
   EXPECT_EQ(trialsSummary(root_ / "resumed"), trialsSummary(root_ / "fresh"));
+  // Both runs on the directory are in runs.csv (the refused one is not) and
+  // the report gives their total.
+  {
+    std::istringstream runs(read(root_ / "resumed" / "runs.csv"));
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(runs, l);) lines.push_back(l);
+    ASSERT_EQ(lines.size(), 3u) << read(root_ / "resumed" / "runs.csv");
+    EXPECT_EQ(lines[0], "started_utc,wall_s,trials,jobs");
+    EXPECT_NE(lines[1].find(",8,2"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[2].find(",8,2"), std::string::npos) << lines[2];
+    EXPECT_NE(read(root_ / "resumed" / "REPORT.md").find("Over all 2 runs"), std::string::npos);
+  }
   SimRun other = sim("campaign --scenarios office,warehouse --pedestrians 5 --no-timing --no-plots --out " +
                   (root_ / "resumed").string() + " --trials 3 --resume");
   EXPECT_NE(other.code, 0);

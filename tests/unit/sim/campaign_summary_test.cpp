@@ -68,5 +68,36 @@ TEST(CampaignSummaryTest, ReportShowsOursAndThePapers) {
   EXPECT_NE(md.find("--trials 3"), std::string::npos);
 }
 
+TEST(CampaignSummaryTest, PerceptionPairsBySeed) {
+  // Seeds 1..40: shared is 10.1-13 s faster on 30 seeds and 5 s slower on 10.
+  std::vector<TrialRow> rows;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const double indep = 100.0 + static_cast<double>(seed);
+    const double shared = seed <= 30 ? indep - 10.0 - 0.1 * static_cast<double>(seed) : indep + 5.0;
+    rows.push_back(row("campus", seed, "lazy-eager", "shared", shared, {shared}, 0));
+    rows.push_back(row("campus", seed, "lazy-eager", "independent", indep, {indep}, 0));
+  }
+  rows.push_back(row("campus", 41, "lazy-eager", "shared", 1.0, {1.0}, 0));  // unpaired: left out
+  TrialRow crashed = row("campus", 2, "swift", "shared", 0.0, {}, 0, false);
+  crashed.status = "crash";
+  rows.push_back(crashed);
+  const auto pairs = perceptionPairs(rows);
+  ASSERT_EQ(pairs.size(), 1u) << "the crashed swift trial has no pair";
+  const PairStats& p = pairs.at("campus|lazy-eager");
+  EXPECT_EQ(p.pairs, 40);
+  EXPECT_NEAR(p.median_paired_diff, -11.05, 1e-9);  // the 20th and 21st of the sorted differences
+  EXPECT_DOUBLE_EQ(p.shared_faster, 0.75);
+  EXPECT_DOUBLE_EQ(p.median_independent, 120.5);
+  EXPECT_DOUBLE_EQ(p.diff_of_medians, p.median_shared - p.median_independent);
+  EXPECT_LE(p.ci_low, p.diff_of_medians);
+  EXPECT_GE(p.ci_high, p.diff_of_medians);
+  EXPECT_LT(p.ci_low, p.ci_high);
+  // Deterministic: the same rows give the same interval.
+  const PairStats& again = perceptionPairs(rows).at("campus|lazy-eager");
+  EXPECT_EQ(again.ci_low, p.ci_low);
+  EXPECT_EQ(again.ci_high, p.ci_high);
+  EXPECT_NE(reportMarkdown(summaryJson(rows, RunInfo{})).find("paired by seed"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pecman::sim::campaign

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "shared/core/rng.hpp"
 #include "tools/sim/scenario.hpp"
 
 namespace pecman::sim::campaign {
@@ -26,6 +27,16 @@ double mean(const std::vector<double>& v) {
 }
 
 std::string groupKey(const TrialKey& k) { return k.scenario + "|" + k.strategy + "|" + k.mode; }
+
+// Median by selection (reorders v).
+double medianInPlace(std::vector<double>& v) {
+  const std::size_t n = v.size();
+  if (n == 0) return 0.0;
+  auto mid = v.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (n % 2) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
 
 // Numbers the PECMAN paper states in its text (figures give no values).
 struct PaperNumber {
@@ -113,6 +124,55 @@ std::map<std::string, GroupStats> aggregate(const std::vector<TrialRow>& rows) {
   return out;
 }
 
+std::map<std::string, PairStats> perceptionPairs(const std::vector<TrialRow>& rows) {
+  // (scenario|strategy) -> seed -> (shared, independent) team time.
+  std::map<std::string, std::map<std::uint64_t, std::pair<double, double>>> by;
+  std::map<std::string, std::map<std::uint64_t, int>> have;  // bit 1 shared, bit 2 independent
+  for (const TrialRow& r : rows) {
+    if (r.status != "ok" || (r.key.mode != "shared" && r.key.mode != "independent")) continue;
+    const std::string k = r.key.scenario + "|" + r.key.strategy;
+    auto& cell = by[k][r.key.seed];
+    (r.key.mode == "shared" ? cell.first : cell.second) = r.team_time_s;
+    have[k][r.key.seed] |= r.key.mode == "shared" ? 1 : 2;
+  }
+  std::map<std::string, PairStats> out;
+  for (const auto& [k, seeds] : by) {
+    std::vector<double> sh, in, diff;  // seed order: deterministic
+    for (const auto& [seed, t] : seeds) {
+      if (have[k][seed] != 3) continue;
+      sh.push_back(t.first);
+      in.push_back(t.second);
+      diff.push_back(t.first - t.second);
+    }
+    if (sh.empty()) continue;
+    PairStats p;
+    p.pairs = static_cast<int>(sh.size());
+    p.median_shared = median(sh);
+    p.median_independent = median(in);
+    p.diff_of_medians = p.median_shared - p.median_independent;
+    p.median_paired_diff = median(diff);
+    p.shared_faster = static_cast<double>(std::count_if(diff.begin(), diff.end(), [](double d) { return d < 0; })) /
+                      static_cast<double>(diff.size());
+    core::Rng rng(0xB007);
+    constexpr int kResamples = 2000;
+    std::vector<double> stats, a(sh.size()), b(sh.size());
+    stats.reserve(kResamples);
+    for (int i = 0; i < kResamples; ++i) {
+      for (std::size_t j = 0; j < sh.size(); ++j) {
+        const std::size_t pick = static_cast<std::size_t>(rng.below(sh.size()));
+        a[j] = sh[pick];
+        b[j] = in[pick];
+      }
+      stats.push_back(medianInPlace(a) - medianInPlace(b));
+    }
+    std::sort(stats.begin(), stats.end());
+    p.ci_low = stats[static_cast<std::size_t>(0.025 * (kResamples - 1))];
+    p.ci_high = stats[static_cast<std::size_t>(0.975 * (kResamples - 1))];
+    out[k] = p;
+  }
+  return out;
+}
+
 nlohmann::json summaryJson(const std::vector<TrialRow>& rows, const RunInfo& info) {
   nlohmann::json j;
   j["trials_total"] = rows.size();
@@ -120,6 +180,8 @@ nlohmann::json summaryJson(const std::vector<TrialRow>& rows, const RunInfo& inf
   for (const auto& r : rows) ok += r.status == "ok";
   j["trials_ok"] = ok;
   j["wall_clock_s"] = info.wall_clock_s;
+  j["wall_clock_total_s"] = info.wall_clock_total_s;
+  j["runs"] = info.runs;
   j["jobs"] = info.jobs;
   j["command"] = info.command;
   j["machine"] = info.machine;
@@ -145,6 +207,20 @@ nlohmann::json summaryJson(const std::vector<TrialRow>& rows, const RunInfo& inf
                       {"wall_ms_mean", g.wall_ms_mean}, {"cpu_ms_mean", g.cpu_ms_mean}});
   }
   j["groups"] = groups;
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& [key, p] : perceptionPairs(rows)) {
+    const auto bar = key.find('|');
+    pairs.push_back({{"scenario", key.substr(0, bar)},
+                     {"strategy", key.substr(bar + 1)},
+                     {"pairs", p.pairs},
+                     {"median_shared_s", p.median_shared},
+                     {"median_independent_s", p.median_independent},
+                     {"diff_of_medians_s", p.diff_of_medians},
+                     {"diff_ci95_s", {p.ci_low, p.ci_high}},
+                     {"median_paired_diff_s", p.median_paired_diff},
+                     {"shared_faster_fraction", p.shared_faster}});
+  }
+  j["perception_pairs"] = pairs;
   nlohmann::json paper = nlohmann::json::array();
   for (const PaperNumber& p : kPaper) paper.push_back({{"scenario", p.scenario}, {"what", p.what}, {"value", p.value}});
   j["paper"] = paper;
@@ -170,7 +246,12 @@ std::string reportMarkdown(const nlohmann::json& s) {
      << "; wall-clock " << fmt(s["wall_clock_s"].get<double>() / 60.0) << " min with "
      << s["jobs"].get<int>() << " jobs";
   if (!s["machine"].get<std::string>().empty()) os << " on " << s["machine"].get<std::string>();
-  os << ".\n\nCommand: `" << s["command"].get<std::string>() << "`\n\n";
+  os << ".";
+  if (s.contains("runs") && s["runs"].get<int>() > 1) {
+    os << " Over all " << s["runs"].get<int>() << " runs on this directory (runs.csv, resumed): "
+       << fmt(s["wall_clock_total_s"].get<double>() / 3600.0, 2) << " h.";
+  }
+  os << "\n\nCommand: `" << s["command"].get<std::string>() << "`\n\n";
   std::vector<std::string> scenarios;
   for (const auto& spec : scenarioSpecs()) scenarios.push_back(spec.name);
   for (const auto& g : s["groups"]) {
@@ -204,6 +285,23 @@ std::string reportMarkdown(const nlohmann::json& s) {
        << fmt((*sh)["rebuilds_mean"], 2) << " | " << fmt((*in)["rebuilds_mean"], 2) << " | "
        << paper(sc, "team time shared") << " / " << paper(sc, "team time independent") << " | "
        << paper(sc, "rebuilds shared") << " / " << paper(sc, "rebuilds independent") << " |\n";
+  }
+  if (s.contains("perception_pairs") && !s["perception_pairs"].empty()) {
+    os << "\n## Shared vs independent, paired by seed\n\n"
+       << "Team time shared minus independent (negative: shared faster). The interval is a 95 % "
+          "bootstrap interval of the difference of the medians (2,000 resamples of the seeds).\n\n"
+       << "| scenario | strategy | seeds | median shared [s] | independent [s] | difference [s] | 95 % interval [s] | median paired difference [s] | shared faster in |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const std::string& sc : scenarios) {
+      for (const auto& p : s["perception_pairs"]) {
+        if (p["scenario"] != sc) continue;
+        os << "| " << sc << " | " << p["strategy"].get<std::string>() << " | " << p["pairs"].get<int>() << " | "
+           << fmt(p["median_shared_s"]) << " | " << fmt(p["median_independent_s"]) << " | "
+           << fmt(p["diff_of_medians_s"]) << " | " << fmt(p["diff_ci95_s"][0]) << " … " << fmt(p["diff_ci95_s"][1])
+           << " | " << fmt(p["median_paired_diff_s"]) << " | " << fmt(100.0 * p["shared_faster_fraction"].get<double>(), 0)
+           << " % |\n";
+      }
+    }
   }
   os << "\n## Every group\n\n"
      << "| scenario | strategy | mode | trials | failed | success | median team [s] | mean team [s] | mean rebuilds | mean replans | fairness gap [s] | wall coll. | ped. contacts | robot contacts | mean replan [ms] | mean trial wall [ms] | mean trial CPU [ms] |\n"

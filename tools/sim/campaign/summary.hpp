@@ -32,8 +32,26 @@ struct GroupStats {
 /// Keyed by "scenario|strategy|mode".
 std::map<std::string, GroupStats> aggregate(const std::vector<TrialRow>& rows);
 
+/// Shared vs independent perception for one (scenario, strategy), paired by
+/// seed (both trials ok). Differences are shared minus independent team
+/// time: negative means shared perception was faster.
+struct PairStats {
+  int pairs = 0;
+  double median_shared = 0.0, median_independent = 0.0;
+  double diff_of_medians = 0.0;         ///< median(shared) - median(independent)
+  double ci_low = 0.0, ci_high = 0.0;   ///< 95 % bootstrap interval of diff_of_medians
+  double median_paired_diff = 0.0;      ///< median over seeds of (shared - independent)
+  double shared_faster = 0.0;           ///< fraction of seeds with shared strictly faster
+};
+
+/// Keyed by "scenario|strategy". The bootstrap (2,000 resamples of the seed
+/// pairs) uses a fixed generator: the same table gives the same interval.
+std::map<std::string, PairStats> perceptionPairs(const std::vector<TrialRow>& rows);
+
 struct RunInfo {
-  double wall_clock_s = 0.0;
+  double wall_clock_s = 0.0;        ///< this invocation
+  double wall_clock_total_s = 0.0;  ///< every invocation on the directory (runs.csv); 0: unknown
+  int runs = 0;                     ///< how many invocations that total covers
   int jobs = 0;
   std::string command;
   std::string machine;
