@@ -90,6 +90,9 @@ class Tree {
   void forSubtree(NodeId root, F&& f) {
     NodeId n = root;
     while (true) {
+      // The walk is bound by memory latency (nodes are not always laid out
+      // in pre-order): fetch the next sibling while n's subtree is walked.
+      if (nodes_[n].next_sibling != kNoNode) __builtin_prefetch(&nodes_[nodes_[n].next_sibling]);
       f(n);
       if (nodes_[n].first_child != kNoNode) {
         n = nodes_[n].first_child;

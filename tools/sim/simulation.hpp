@@ -145,6 +145,7 @@ class Simulation {
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<Pedestrian> peds_;
   core::Rng world_rng_;
+  std::vector<core::Vec2> ray_dirs_;  // LiDAR ray directions (scanAndShare)
   double time_ = 0.0;
   int steps_ = 0;
   bool finished_ = false;

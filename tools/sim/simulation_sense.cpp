@@ -19,6 +19,13 @@ void Simulation::scanAndShare() {
   const core::WallMap& truth = scenario_.walls;
   const double range = config_.sensor_range;
   const int rays = std::max(1, config_.lidar_rays);
+  if (ray_dirs_.size() != static_cast<std::size_t>(rays)) {  // the same directions every step
+    ray_dirs_.clear();
+    for (int k = 0; k < rays; ++k) {
+      const double ang = 2.0 * M_PI * k / rays;
+      ray_dirs_.emplace_back(std::cos(ang), std::sin(ang));
+    }
+  }
   std::vector<Target> targets;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> fresh;
   std::vector<char> seen;
@@ -59,8 +66,7 @@ void Simulation::scanAndShare() {
       }
     };
     for (int k = 0; k < rays; ++k) {
-      const double ang = 2.0 * M_PI * k / rays;
-      const Vec2 dir(std::cos(ang), std::sin(ang));
+      const Vec2 dir = ray_dirs_[static_cast<std::size_t>(k)];
       double best = range;
       std::int64_t wall = -1;
       int target = -1;
