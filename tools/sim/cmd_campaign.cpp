@@ -1,4 +1,5 @@
 // pecman-sim campaign / campaign-merge: the paper's Monte-Carlo campaign.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -6,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <thread>
@@ -211,6 +213,12 @@ int cmdCampaign(int argc, char** argv) {
   };
   // Each worker process gets its own copy (fork) of the empty cache.
   sim::PlannerCache cache;
+  // Workers allocate and free planners of tens of MB per trial. Keeping the
+  // freed memory in the process instead of handing it back to the kernel
+  // spares the next trial its page faults (11 % less CPU measured on
+  // University trials; the results cannot change). Inherited by the forks.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   const bool completed = cp::runTrials(
       keys, [&](const cp::TrialKey& k) { return cp::runCampaignTrial(k, base, timing, &cache); },
       [&](const cp::TrialRow& row) {

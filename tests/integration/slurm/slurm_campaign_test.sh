@@ -7,7 +7,7 @@
 #
 # Checks, for tools/slurm/submit.sh and local-shards.sh (GNU parallel and
 # plain shell): the merged trials.csv rows (sorted) and summary.json (less
-# command/machine/wall_clock_s/jobs) equal those of `pecman-sim campaign` run
+# command/machine/wall_clock_s/wall_clock_total_s/runs/jobs) equal those of `pecman-sim campaign` run
 # directly; every shard ran some trials and the shards add up; the array tasks
 # really ran under Slurm. Also that a requeued task resumes, and that a
 # failing array cancels its merge job instead of leaving it pending. Never
@@ -50,7 +50,7 @@ trap 'fail "interrupted"; exit 1' INT TERM
 # rows DIR: trials.csv's header, then its rows sorted.
 rows() { head -n 1 "$1/trials.csv"; tail -n +2 "$1/trials.csv" | LC_ALL=C sort; }
 # summary DIR: summary.json without what describes the run, not the trials.
-summary() { grep -v -e '"command"' -e '"machine"' -e '"wall_clock_s"' -e '"jobs"' "$1/summary.json"; }
+summary() { grep -v -e '"command"' -e '"machine"' -e '"wall_clock_s"' -e '"wall_clock_total_s"' -e '"runs"' -e '"jobs"' "$1/summary.json"; }
 count_rows() { echo $(($(wc -l <"$1/trials.csv") - 1)); }
 
 # same_as_reference NAME DIR: DIR's merged results equal the reference run's,
