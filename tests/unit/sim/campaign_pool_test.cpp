@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "tools/sim/campaign/worker_pool.hpp"
@@ -85,6 +86,49 @@ TEST(CampaignPoolTest, RowCallbackCanStopTheCampaign) {
   EXPECT_FALSE(ok);
   EXPECT_GE(seen, 5);
   EXPECT_LT(seen, 40);
+}
+
+TEST(CampaignPoolTest, TrialsOfOneSeedGoToOneWorker) {
+  // The four cells of a (scenario, seed) run one after another in one worker
+  // (its planner cache then builds the initial trees once); whole groups go
+  // to idle workers; only at the end may an idle worker help with the rest
+  // of another's group. The worker's pid comes back in the note; trials take
+  // 20 ms so that both workers are busy at once.
+  std::vector<TrialKey> ks;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (const char* st : {"lazy-eager", "swift"}) {
+      for (const char* m : {"independent", "shared"}) ks.push_back({"test", seed, st, m});
+    }
+  }
+  std::map<std::uint64_t, std::set<std::string>> pids;
+  std::size_t n = 0;
+  PoolOptions opt;
+  opt.jobs = 2;
+  ASSERT_TRUE(runTrials(
+      ks,
+      [](const TrialKey& k) {
+        ::usleep(20000);
+        TrialRow r;
+        r.key = k;
+        r.note = std::to_string(::getpid());
+        return r;
+      },
+      [&](const TrialRow& r) {
+        pids[r.key.seed].insert(r.note);
+        ++n;
+        return true;
+      },
+      opt));
+  EXPECT_EQ(n, ks.size());
+  std::set<std::string> all;
+  int whole = 0;
+  for (const auto& [seed, p] : pids) {
+    EXPECT_LE(p.size(), 2u) << "seed " << seed;
+    whole += p.size() == 1;
+    all.insert(p.begin(), p.end());
+  }
+  EXPECT_GE(whole, 4) << "groups are split only at the end";
+  EXPECT_EQ(all.size(), 2u) << "both workers took groups";
 }
 
 }  // namespace
