@@ -93,7 +93,7 @@ TEST(CampaignSummaryTest, PerceptionPairsBySeed) {
   EXPECT_GE(p.ci_high, p.diff_of_medians);
   EXPECT_LT(p.ci_low, p.ci_high);
   // Deterministic: the same rows give the same interval.
-  const PairStats& again = perceptionPairs(rows).at("campus|lazy-eager");
+  const PairStats again = perceptionPairs(rows).at("campus|lazy-eager");  // a copy: the map is a temporary
   EXPECT_EQ(again.ci_low, p.ci_low);
   EXPECT_EQ(again.ci_high, p.ci_high);
   EXPECT_NE(reportMarkdown(summaryJson(rows, RunInfo{})).find("paired by seed"), std::string::npos);
