@@ -44,7 +44,8 @@ _pecman_ctest_subset() {
   cmake --build --preset "$preset" -j "$jobs" --target "${known[@]}" || die "build ($preset subset) failed"
   local built=$(($(date +%s) - start)) rc=0 regex
   # Only the tests whose command is one of the built executables (script
-  # tests with the same labels need binaries this subset does not build).
+  # tests with the same labels need binaries this subset does not build);
+  # a subset that selects no test fails instead of passing empty.
   regex=$(ctest --preset "$preset" --show-only=json-v1 | python3 -c '
 import json, os, re, sys
 targets = set(sys.argv[1:])
@@ -52,7 +53,7 @@ names = [t["name"] for t in json.load(sys.stdin)["tests"]
          if t.get("command") and os.path.basename(t["command"][0]) in targets]
 print("^(" + "|".join(re.escape(n) for n in names) + ")$" if names else "^$")' "${known[@]}")
   log "running the CI $preset subset (labels $labels)"
-  ctest --preset "$preset" -j "$jobs" --timeout 1200 -L "$labels" -R "$regex" || rc=1
+  ctest --preset "$preset" -j "$jobs" --timeout 1200 --no-tests=error -L "$labels" -R "$regex" || rc=1
   log "CI $preset subset: build ${built} s, tests $(($(date +%s) - start - built)) s, $([ $rc -eq 0 ] && echo passed || echo FAILED)"
   return $rc
 }
