@@ -29,7 +29,10 @@ as_root() {
 # silent when everything is present.
 pecman_install() {
   local missing=() p
+  local -A seen=()
   for p in "$@"; do
+    [ -n "${seen[$p]:-}" ] && continue  # parts may list the same package
+    seen[$p]=1
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
       missing+=("$p")
     fi

@@ -12,7 +12,7 @@ pecman_add_dds_test(dds_inprocess_test
   DEPS pecman_msg_test_cases pecman::dds_testing)
 pecman_add_dds_test(dds_two_process_test
   SOURCES dds_two_process_test.cpp
-  DEPS pecman_msg_test_cases pecman::dds_testing)
+  DEPS pecman_msg_test_cases pecman::dds_testing pecman::test_process)
 target_compile_definitions(dds_two_process_test PRIVATE PECMAN_DDS_ECHO_PEER="$<TARGET_FILE:dds_echo_peer>")
 add_dependencies(dds_two_process_test dds_echo_peer)
 pecman_add_dds_test(dds_wire_compat_test

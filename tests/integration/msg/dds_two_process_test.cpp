@@ -6,7 +6,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/pidfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include "shared/msg/convert_nav.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/msg/message_cases.hpp"
+#include "tests/integration/support/process.hpp"
 
 extern char** environ;
 
@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 /// Waits (poll on a pidfd, no sleeping) up to `timeout` for our child to exit
 /// and returns its exit code; kills it by pid and returns -2 on a time-out.
 int reap(pid_t pid, std::chrono::milliseconds timeout) {
-  const int fd = ::pidfd_open(pid, 0);
+  const int fd = test_support::pidfdOpen(pid);
   if (fd >= 0) {
     pollfd p{fd, POLLIN, 0};
     const int n = ::poll(&p, 1, static_cast<int>(timeout.count()));

@@ -2,7 +2,9 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
@@ -46,6 +48,8 @@ int waitExit(pid_t pid, double timeout_s, double* took_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
+
+int pidfdOpen(pid_t pid) { return static_cast<int>(::syscall(SYS_pidfd_open, pid, 0U)); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);

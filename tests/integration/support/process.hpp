@@ -20,6 +20,13 @@ pid_t spawnLogged(const std::vector<std::string>& args, const std::string& log,
 /// (optional) receives the time it took.
 int waitExit(pid_t pid, double timeout_s, double* took_s = nullptr);
 
+/// A pidfd for `pid` (close-on-exec), or -1 with errno set. Calls the
+/// pidfd_open system call directly rather than glibc's wrapper: Debian 12's
+/// libc6-dev up to 2.36-9+deb12u14 ships a <sys/pidfd.h> without
+/// __BEGIN_DECLS, so C++ callers of its pidfd_open reference a C++-mangled
+/// symbol that no library defines (issue 13; tests/unit/support checks it).
+int pidfdOpen(pid_t pid);
+
 /// The whole file as text (empty if it cannot be read: a missing log).
 std::string slurp(const std::string& path);
 

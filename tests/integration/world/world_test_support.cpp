@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <spawn.h>
 #include <stdlib.h>
-#include <sys/pidfd.h>
 #include <sys/timerfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,7 +22,7 @@ namespace pecman::worldtest {
 
 Child::Child(const std::vector<std::string>& argv, const std::string& log_path) : log_path_(log_path) {
   pid_ = test_support::spawnLogged(argv, log_path);
-  if (pid_ > 0) pidfd_ = ::pidfd_open(pid_, 0);
+  if (pid_ > 0) pidfd_ = test_support::pidfdOpen(pid_);
 }
 
 Child::~Child() {
