@@ -120,6 +120,13 @@ void readFollower(YamlSection& root, OnboardConfig& c) {
   f.search_distance = s.number("search_distance", f.search_distance, 0.1, 100.0, "m");
   f.path_capacity = static_cast<std::uint32_t>(s.integer("path_capacity", f.path_capacity, 2, 65536));
   if (f.min_lookahead > f.max_lookahead) s.fail("min_lookahead", "expected <= follower.max_lookahead");
+  ClearanceParams& g = c.control.clearance;
+  g.enabled = s.boolean("clearance_guard", g.enabled);
+  g.body_radius = c.robot_radius;
+  g.margin = s.number("clearance_margin", g.margin, 0.0, 5.0, "m");
+  g.horizon = s.number("clearance_horizon", g.horizon, 0.0, 10.0, "s");
+  g.max_scan_age = s.number("clearance_scan_age", g.max_scan_age, 0.01, 10.0, "s");
+  g.max_points = static_cast<std::uint32_t>(s.integer("clearance_points", g.max_points, 16, 65536));
   s.finish();
 }
 

@@ -12,7 +12,7 @@ core::Result<void> ControlParams::validate() const {
     return core::makeError("control.rate_hz = " + std::to_string(rate_hz) +
                            ": expected 1..1000 [Hz]");
   }
-  for (auto r : {follower.validate(), supervisor.validate(), limiter.validate(), drive.validate(),
+  for (auto r : {follower.validate(), clearance.validate(), supervisor.validate(), limiter.validate(), drive.validate(),
                  stop_zone.validate(), motor.validate()}) {
     if (!r) return r;
   }
@@ -24,8 +24,10 @@ core::Result<void> ControlParams::validate() const {
 }
 
 ControlCore::ControlCore(const ControlParams& p)
-    : p_(p), follower_(p.follower), supervisor_(p.supervisor), limiter_(p.limiter), link_(p.motor) {
+    : p_(p), guard_(p.clearance), follower_(p.follower), supervisor_(p.supervisor), limiter_(p.limiter),
+      link_(p.motor) {
   in_.plan_required = true;
+  follower_.setGuard(&guard_);
 }
 
 core::Result<void> ControlCore::onPlan(double t, std::span<const core::Vec2> path) {
@@ -44,7 +46,8 @@ void ControlCore::onCentralHeartbeat(double t) { in_.central_t = t; }
 
 void ControlCore::onCoord(double, const core::CoordCommand& cmd) { coord_ = cmd; }
 
-void ControlCore::onScan(double, const core::LaserScan& scan) {
+void ControlCore::onScan(double t, const core::LaserScan& scan) {
+  guard_.setScan(t, scan, pose_.compose(p_.lidar_mount));
   scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, limiter_.current().v, p_.stop_zone) >=
                   p_.stop_zone.min_points;
 }
@@ -117,6 +120,10 @@ const TickOutput& ControlCore::step(double t) {
   last_step_t_ = t;
 
   out_.estop = supervisor_.step(t, inputs());
+  // Points farther than the longest chord the follower may check cannot matter.
+  guard_.prepare(t, pose_.position(),
+                 std::max(p_.follower.max_lookahead, p_.follower.desired_speed * p_.clearance.horizon) +
+                     p_.clearance.body_radius + p_.clearance.margin);
   out_.follow = follower_.step(pose_, limiter_.current().v, coord_);
   if (out_.estop.active) {
     limiter_.stopNow();

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <span>
 
+#include "onboard/core/clearance_guard.hpp"
 #include "onboard/core/estop_supervisor.hpp"
 #include "onboard/core/motor_link.hpp"
 #include "onboard/core/path_follower.hpp"
@@ -31,6 +32,7 @@ namespace pecman::onboard {
 struct ControlParams {
   double rate_hz = 50.0;
   FollowerParams follower;
+  ClearanceParams clearance;  ///< the follower's scan-based clearance guard
   SupervisorParams supervisor;
   LimiterParams limiter;
   DiffDriveParams drive;
@@ -54,12 +56,15 @@ class ControlCore {
   static constexpr std::size_t kMaxFrames = 2 * MotorLink::kMaxFrames;
 
   explicit ControlCore(const ControlParams& p);
+  ControlCore(const ControlCore&) = delete;  // the follower points at guard_
+  ControlCore& operator=(const ControlCore&) = delete;
 
   core::Result<void> onPlan(double t, std::span<const core::Vec2> path);
   void onPose(double t, const core::Pose2& pose);
   void onCentralHeartbeat(double t);
   void onCoord(double t, const core::CoordCommand& cmd);
-  /// Computes the stop-zone flag for this scan (O(beams)).
+  /// Computes the stop-zone flag for this scan and hands its points (map
+  /// frame, at the latest pose) to the clearance guard (O(beams)).
   void onScan(double t, const core::LaserScan& scan);
   /// Computes the obstacle flag with the latest pose (O(obstacles)).
   void onObstacles(double t, std::span<const core::TrackedObstacle> obstacles);
@@ -92,6 +97,7 @@ class ControlCore {
   SupervisorInputs inputs() const;
 
   ControlParams p_;
+  ClearanceGuard guard_;
   PathFollower follower_;
   EStopSupervisor supervisor_;
   VelocityLimiter limiter_;

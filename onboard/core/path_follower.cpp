@@ -138,20 +138,75 @@ FollowOutput PathFollower::step(const core::Pose2& pose, double current_v,
       std::clamp(v_abs * p_.lookahead_time, p_.min_lookahead, p_.max_lookahead);
   const double cap = cmd.max_speed > 0.0 ? std::min(cmd.max_speed, p_.desired_speed)
                                          : p_.desired_speed;
+  FollowOutput out;
   switch (cmd.mode) {
     case core::CoordMode::kFollow:
     case core::CoordMode::kKing:
-      return followPath(pose, lookahead, cap);
-    case core::CoordMode::kFlee:
-      return driveTo(pose, cmd.target, lookahead, cap, false);
-    case core::CoordMode::kPushed:
-      return driveTo(pose, cmd.target, lookahead, cap, true);
-    case core::CoordMode::kHold:
+      out = followPath(pose, lookahead, cap);
       break;
+    case core::CoordMode::kFlee:
+      out = driveTo(pose, cmd.target, lookahead, cap, false);
+      break;
+    case core::CoordMode::kPushed:
+      out = driveTo(pose, cmd.target, lookahead, cap, true);
+      break;
+    case core::CoordMode::kHold:
+      out.status = FollowStatus::kHolding;
+      return out;
   }
-  FollowOutput out;
-  out.status = FollowStatus::kHolding;
+  keepArcClear(pose, out);
   return out;
+}
+
+double PathFollower::clearCarrot(const Vec2& pos, double s_closest, double lookahead) const {
+  const ClearanceParams& g = guard_->params();
+  // The chord may come no closer to a scan point than the plan itself does
+  // over the same stretch (nor than the robot is now), capped at the wanted
+  // clearance; 1 mm absorbs rounding where chord and plan coincide.
+  const double base = std::min(g.body_radius + g.margin, guard_->clearance(pos, pos));
+  const double s_min = 0.25 * p_.min_lookahead;
+  double s = lookahead;
+  for (;;) {
+    const double need = std::min(base, pathClearance(s_closest, s_closest + s)) - 1e-3;
+    if (s <= s_min || guard_->clearance(pos, pointAt(s_closest + s)) >= need) return s;
+    s = std::max(0.7 * s, s_min);
+  }
+}
+
+double PathFollower::pathClearance(double from, double to) const {
+  auto it = std::upper_bound(arc_.begin(), arc_.begin() + static_cast<long>(size_), from);
+  Vec2 prev = pointAt(from);
+  double best = std::numeric_limits<double>::infinity();
+  for (; it != arc_.begin() + static_cast<long>(size_) && *it < to; ++it) {
+    const Vec2& q = pts_[static_cast<std::size_t>(it - arc_.begin())];
+    best = std::min(best, guard_->clearance(prev, q));
+    prev = q;
+  }
+  return std::min(best, guard_->clearance(prev, pointAt(to)));
+}
+
+void PathFollower::keepArcClear(const core::Pose2& pose, FollowOutput& out) const {
+  if (guard_ == nullptr || !guard_->active() || out.cmd.v == 0.0) return;
+  const ClearanceParams& g = guard_->params();
+  const Vec2 pos = pose.position();
+  const double need = std::min(g.body_radius, guard_->clearance(pos, pos));
+  const double k = out.cmd.w / out.cmd.v;  // the arc's curvature, kept while v shrinks
+  for (int halvings = 0; halvings < 5; ++halvings, out.cmd.v *= 0.5) {
+    const double len = out.cmd.v * g.horizon, a = len * k;  // signed arc length and turn
+    const Vec2 end_local = std::abs(a) < 1e-9 ? Vec2(len, 0.0)
+                                              : Vec2(std::sin(a) / k, (1.0 - std::cos(a)) / k);
+    if (guard_->clearance(pos, pose.apply(end_local)) >= need) {
+      out.cmd.w = out.cmd.v * k;
+      return;
+    }
+  }
+  // The arc would touch: turn in place towards the carrot instead (a disc
+  // turning in place touches nothing).
+  const Vec2 local = pose.inverse().apply(out.carrot);
+  const double bearing = out.cmd.v < 0.0 ? std::atan2(-local.y(), -local.x()) : std::atan2(local.y(), local.x());
+  out.cmd = core::Twist2{};
+  if (std::abs(bearing) > 1e-3) out.cmd.w = std::copysign(std::min(p_.rotate_speed, p_.max_w), bearing);
+  out.status = FollowStatus::kRotating;
 }
 
 FollowOutput PathFollower::followPath(const core::Pose2& pose, double lookahead, double cap) {
@@ -172,7 +227,12 @@ FollowOutput PathFollower::followPath(const core::Pose2& pose, double lookahead,
     out.distance_to_goal = to_goal;
     return out;
   }
-  return pursue(pose, pointAt(s_closest + lookahead), std::max(remaining, to_goal), cap, false);
+  double ahead = lookahead;
+  if (guard_ != nullptr && guard_->active()) {
+    ahead = clearCarrot(pos, s_closest, lookahead);
+    if (ahead < lookahead) cap = std::min(cap, std::max(p_.desired_speed * ahead / lookahead, p_.regulated_min_speed));
+  }
+  return pursue(pose, pointAt(s_closest + ahead), std::max(remaining, to_goal), cap, false);
 }
 
 FollowOutput PathFollower::driveTo(const core::Pose2& pose, const Vec2& target, double lookahead,

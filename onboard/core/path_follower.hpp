@@ -14,6 +14,12 @@
 //  * goal reached when the robot is within goal_tolerance of the last point
 //    (latched until the next setPath).
 //
+// Clearance (setGuard, clearance_guard.hpp): with a guard whose scan is
+// fresh, the carrot is pulled in along the path until the chord to it keeps
+// the body clear of every scan point, and a commanded arc that would touch
+// one loses its translation. Without a guard (or a fresh scan) the
+// follower is exactly the one above.
+//
 // CoordCommand: kFollow and kKing follow the path; kFlee and kPushed drive
 // straight to `target` (kPushed may reverse up to max_reverse_distance when
 // the target is behind); kHold outputs zero. max_speed > 0 caps the speed.
@@ -32,6 +38,7 @@
 #include <span>
 #include <vector>
 
+#include "onboard/core/clearance_guard.hpp"
 #include "shared/core/fleet_types.hpp"
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
@@ -86,6 +93,10 @@ class PathFollower {
   void clearPath();
   std::size_t pathSize() const { return size_; }
 
+  /// The guard consulted by step() (nullptr: none). The caller prepares it
+  /// for the current time and pose before each step (ControlCore does).
+  void setGuard(const ClearanceGuard* guard) { guard_ = guard; }
+
   /// One control step. current_v: the currently commanded linear speed
   /// [m/s] (scales the lookahead). Non-finite pose gives kNoPath / zero.
   FollowOutput step(const core::Pose2& pose, double current_v, const core::CoordCommand& cmd);
@@ -98,6 +109,9 @@ class PathFollower {
                        double speed_cap, bool may_reverse);
   FollowOutput pursue(const core::Pose2& pose, const core::Vec2& carrot, double remaining,
                       double speed_cap, bool reverse) const;
+  double clearCarrot(const core::Vec2& pos, double s_closest, double lookahead) const;
+  double pathClearance(double from, double to) const;
+  void keepArcClear(const core::Pose2& pose, FollowOutput& out) const;
   std::size_t closestSegment(const core::Vec2& p) const;
   core::Vec2 pointAt(double s) const;
 
@@ -107,6 +121,7 @@ class PathFollower {
   std::size_t size_ = 0;
   std::size_t progress_ = 0;      // segment index of the last closest point
   bool goal_reached_ = false;
+  const ClearanceGuard* guard_ = nullptr;
 };
 
 }  // namespace pecman::onboard
