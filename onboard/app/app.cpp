@@ -20,6 +20,13 @@ struct Trampoline {
 };
 std::array<Trampoline, 4> g_trampolines;  // one app per process
 
+// Frames the control loop must see before its next tick (native profile):
+// EStop frames from other nodes, malformed ones included.
+bool urgentNativeFrame(const can::CanFrame& f) {
+  const EStopFrameKind k = classifyEStopFrame(f);
+  return k != EStopFrameKind::kNotEStop && k != EStopFrameKind::kOwn;
+}
+
 void* threadMain(void* arg) {
   auto* t = static_cast<Trampoline*>(arg);
   (t->app->*(t->body))();
@@ -44,7 +51,11 @@ core::Result<std::unique_ptr<OnboardApp>> OnboardApp::create(const OnboardConfig
   auto bus = can_driver::openCanBus(a->c_.can_bus);
   if (!bus) return core::makeError("can.bus: " + bus.error().message);
   a->bus_ = std::move(*bus);
-  auto rx = can_driver::CanRxLoop::create(*a->bus_, a->ch_.can_rx);
+  can_driver::RxWake wake;
+  if (a->c_.control.motor.profile == can::Profile::kNative) {
+    wake = can_driver::RxWake{a->ch_.wake.fd(), &urgentNativeFrame};
+  }
+  auto rx = can_driver::CanRxLoop::create(*a->bus_, a->ch_.can_rx, wake);
   if (!rx) return rx.error();
   a->rx_ = std::move(*rx);
   std::optional<std::chrono::microseconds> wd;

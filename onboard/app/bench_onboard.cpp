@@ -60,12 +60,12 @@ BENCHMARK(BM_ControlTick);
 void BM_EStopEventStep(benchmark::State& s) {
   Following f;
   for (auto _ : s) {
-    f.core.setExternalEStop(true);
+    f.core.setExternalEStop(f.t, true);
     benchmark::DoNotOptimize(f.core.pendingReasons(f.t));
     const auto& out = f.core.step(f.t + 1e-4);
     benchmark::DoNotOptimize(out.frames.data());
     s.PauseTiming();
-    f.core.setExternalEStop(false);
+    f.core.setExternalEStop(f.t, false);
     f.t += 0.5;
     f.feed();
     (void)f.core.requestReset(f.t);

@@ -11,8 +11,8 @@
 //   control         -> dds             StatusSnapshot after every tick
 //   main (signals)  -> control         reset requests (atomic counter)
 // Writers that want the control loop to react before its next tick
-// (/estop, scans, obstacles) also poke `wake` (an eventfd; one write(2),
-// never blocks).
+// (/estop, scans, obstacles, and can-rx for EStop frames from other nodes)
+// also poke `wake` (an eventfd; one write(2), never blocks).
 #pragma once
 
 #include <atomic>

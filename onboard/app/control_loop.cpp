@@ -102,8 +102,9 @@ core::Result<void> ControlLoop::run() {
     wake = std::min(next_tick, core_.nextDeadline(now) + kDeadlineMargin);
   }
   // Leaving: command zero velocity (native: EStop assert) one last time.
-  core_.setExternalEStop(true);
-  const auto& out = core_.step(can_driver::monotonicSeconds());
+  const double t_exit = can_driver::monotonicSeconds();
+  core_.setExternalEStop(t_exit, true);
+  const auto& out = core_.step(t_exit);
   for (const can::CanFrame& f : out.frames) (void)bus_.send(f);
   return {};
 }
@@ -132,13 +133,10 @@ void ControlLoop::drain(double now) {
   }
   ExternalEvent e;
   while (ch_.external.tryPop(e)) {
-    if (e.active) {
-      core_.setExternalEStop(true);
-      external_t_ = e.t;
-      // A true followed by a false in the same drain must still latch.
-      if (!core_.last().estop.active) step(now, false);
-    } else {
-      core_.setExternalEStop(false);
+    // Edge-latched in the core: a true followed by a false in the same drain
+    // still latches at the event step after drain().
+    core_.setExternalEStop(e.t, e.active);
+    if (!e.active) {
       reset_pending_ = true;
       reset_since_ = now;
       ++snap_.reset_requests;
@@ -202,7 +200,10 @@ double ControlLoop::triggerTime(std::uint32_t reason, double tick) const {
     case kReasonCentralLost: return due(in.central_t, sp.central_timeout);
     case kReasonPoseStale: return due(in.pose_t, sp.pose_timeout);
     case kReasonMotorLost: return due(in.motor_t, sp.motor_timeout);
-    case kReasonExternal: return std::isfinite(external_t_) ? external_t_ : tick;
+    case kReasonExternal: {  // arrival of the topic sample or CAN frame that asserted
+      const double at = core_.external().triggerTime();
+      return std::isfinite(at) ? at : tick;
+    }
     case kReasonScanInZone: return std::isfinite(scan_t_) ? scan_t_ : tick;
     case kReasonObstacleInZone: return std::isfinite(obstacles_t_) ? obstacles_t_ : tick;
     default: return tick;  // bus down/off, motor fault: from detection
@@ -235,6 +236,8 @@ void ControlLoop::afterStep(double now, double sent) {
   snap_.overruns = stats_.overruns;
   snap_.can_tx_errors = stats_.can_tx_errors;
   snap_.event_steps = stats_.event_steps;
+  snap_.can_estop_malformed = core_.external().malformedFrames();
+  snap_.last_malformed_estop = core_.external().lastMalformed();
   ch_.status.back() = snap_;  // trivially copyable: no allocation
   ch_.status.publish();
 }

@@ -96,7 +96,6 @@ class ControlLoop {
   // inputs bookkeeping
   double last_central_ = kNever;
   std::uint32_t resets_seen_ = 0;
-  double external_t_ = kNever;
   double scan_t_ = kNever;
   double obstacles_t_ = kNever;
   // reset state

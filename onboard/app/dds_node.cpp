@@ -172,6 +172,21 @@ void DdsNode::publish(double now, bool final_beat) {
   }
 }
 
+// At most one line per kMalformedLogPeriod, with the count since the last.
+void DdsNode::logMalformedEStop(const StatusSnapshot& s) {
+  constexpr double kMalformedLogPeriod = 1.0;  // [s]
+  if (s.can_estop_malformed <= malformed_estop_logged_) return;
+  if (s.t - malformed_estop_log_t_ < kMalformedLogPeriod) return;
+  const can::CanFrame& f = s.last_malformed_estop;
+  log_.warn("CAN %s: %llu malformed EStop frame(s) (id 0x001 needs dlc 4 and flags 0x00/0x01), "
+            "treated as e-stop ASSERT; last: %s (%s)",
+            c_.can_bus.c_str(),
+            static_cast<unsigned long long>(s.can_estop_malformed - malformed_estop_logged_),
+            can::formatCandump(f).c_str(), toString(classifyEStopFrame(f)));
+  malformed_estop_logged_ = s.can_estop_malformed;
+  malformed_estop_log_t_ = s.t;
+}
+
 void DdsNode::logStatus(const StatusSnapshot& s) {
   const EStopState& e = s.estop;
   const EStopState& p = last_.estop;
@@ -183,6 +198,7 @@ void DdsNode::logStatus(const StatusSnapshot& s) {
       log_.info("e-stop state: %s", e.text.data());
     }
   }
+  logMalformedEStop(s);
   if (s.reset != last_.reset || s.reset_requests != last_.reset_requests) {
     switch (s.reset) {
       case ResetResult::kDone: log_.info("e-stop reset: done, driving again"); break;

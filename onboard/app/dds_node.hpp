@@ -65,6 +65,7 @@ class DdsNode {
   void onEstop();
   void publish(double now, bool final_beat);
   void logStatus(const StatusSnapshot& s);
+  void logMalformedEStop(const StatusSnapshot& s);
 
   const OnboardConfig& c_;
   Channels& ch_;
@@ -84,6 +85,8 @@ class DdsNode {
   bool published_once_ = false;
   StatusSnapshot last_;  // last published / logged
   RejectCounter bad_plan_, bad_pose_, bad_coord_, bad_central_;
+  std::uint64_t malformed_estop_logged_ = 0;  // malformed EStop frames already logged
+  double malformed_estop_log_t_ = -1e300;     // [s] snapshot time of that log line
 };
 
 struct PerceptionStats {

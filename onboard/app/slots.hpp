@@ -67,6 +67,8 @@ struct StatusSnapshot {
   std::uint64_t overruns = 0;        ///< ticks skipped because the loop was late
   std::uint64_t can_tx_errors = 0;   ///< sends that failed (bus down, queue full, error)
   std::uint64_t event_steps = 0;     ///< out-of-tick steps taken for an e-stop
+  std::uint64_t can_estop_malformed = 0;  ///< malformed EStop frames (treated as assert)
+  can::CanFrame last_malformed_estop{};   ///< the last of them (for the log)
 };
 
 }  // namespace pecman::onboard::app

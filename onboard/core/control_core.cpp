@@ -56,10 +56,8 @@ void ControlCore::onObstacles(double, std::span<const core::TrackedObstacle> obs
 void ControlCore::onCanFrame(double t, const can::CanFrame& f) {
   if (p_.motor.profile == can::Profile::kNative) {
     // An EStop frame from another node (a button, a safety PLC) is external.
-    if (const auto m = can::native::decodeEStop(f); m && m->source_node != can::native::kHostNode) {
-      external_can_ = m->active;
-      return;
-    }
+    const EStopFrameKind k = external_.onCanFrame(t, f);
+    if (k != EStopFrameKind::kNotEStop && k != EStopFrameKind::kOwn) return;
   }
   link_.onFrame(t, f);
 }
@@ -69,7 +67,9 @@ void ControlCore::setBusState(bool down, bool bus_off) {
   in_.bus_off = bus_off;
 }
 
-void ControlCore::setExternalEStop(bool active) { external_ = active; }
+void ControlCore::setExternalEStop(double t, bool active) {
+  external_.set(ExternalEStop::kTopic, t, active);
+}
 
 SupervisorInputs ControlCore::inputs() const {
   SupervisorInputs in = in_;
@@ -79,7 +79,7 @@ SupervisorInputs ControlCore::inputs() const {
   in.scan_in_zone = scan_in_zone_;
   in.motor_t = link_.feedback().heartbeat_t;
   in.motor_fault = link_.feedback().fault;
-  in.external = external_ || external_can_;
+  in.external = external_.active();
   return in;
 }
 
@@ -117,6 +117,7 @@ const TickOutput& ControlCore::step(double t) {
   last_step_t_ = t;
 
   out_.estop = supervisor_.step(t, inputs());
+  external_.consume();  // the supervisor has seen every assert so far
   out_.follow = follower_.step(pose_, limiter_.current().v, coord_);
   if (out_.estop.active) {
     limiter_.stopNow();

@@ -12,7 +12,9 @@
 //
 // E-stop: when the supervisor is active the limiter is bypassed (stopNow)
 // and the frames of this very tick command zero velocity (for the native
-// profile the highest-priority EStop frame comes first).
+// profile the highest-priority EStop frame comes first). External e-stops
+// (setExternalEStop, native EStop frames from other nodes) are edge-latched
+// (ExternalEStop): an assert is seen by the next step() whatever follows it.
 #pragma once
 
 #include <array>
@@ -20,6 +22,7 @@
 #include <span>
 
 #include "onboard/core/estop_supervisor.hpp"
+#include "onboard/core/external_estop.hpp"
 #include "onboard/core/motor_link.hpp"
 #include "onboard/core/path_follower.hpp"
 #include "onboard/core/stop_zone.hpp"
@@ -63,10 +66,15 @@ class ControlCore {
   void onScan(double t, const core::LaserScan& scan);
   /// Computes the obstacle flag with the latest pose (O(obstacles)).
   void onObstacles(double t, std::span<const core::TrackedObstacle> obstacles);
+  /// t: the frame's receive time. Native profile: EStop frames (id 0x001)
+  /// go to the external e-stop input (malformed ones assert, see
+  /// ExternalEStop); everything else to the MotorLink.
   void onCanFrame(double t, const can::CanFrame& f);
   /// From the CAN driver: interface down (ENETDOWN) / controller bus-off.
   void setBusState(bool down, bool bus_off);
-  void setExternalEStop(bool active);
+  /// The /<robot>/estop topic (or the loop's own shutdown assert), received at t.
+  void setExternalEStop(double t, bool active);
+  const ExternalEStop& external() const { return external_; }
 
   /// Operator reset: clears the latch if nothing is wrong now; returns the
   /// blocking reasons (0 = cleared). The release/clear-fault frames go out
@@ -102,8 +110,7 @@ class ControlCore {
   double last_step_t_ = kNever;
   bool scan_in_zone_ = false;
   bool obstacle_in_zone_ = false;
-  bool external_can_ = false;
-  bool external_ = false;
+  ExternalEStop external_;
   std::size_t pending_ = 0;  // reset frames waiting for the next step
   std::array<can::CanFrame, kMaxFrames> frames_{};
   TickOutput out_;

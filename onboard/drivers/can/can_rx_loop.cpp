@@ -16,7 +16,8 @@ double monotonicSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-core::Result<std::unique_ptr<CanRxLoop>> CanRxLoop::create(CanBus& bus, RxRing& ring) {
+core::Result<std::unique_ptr<CanRxLoop>> CanRxLoop::create(CanBus& bus, RxRing& ring,
+                                                         RxWake wake) {
   const int epfd = ::epoll_create1(EPOLL_CLOEXEC);
   if (epfd < 0) return core::makeError(std::string("CanRxLoop: epoll_create1: ") + std::strerror(errno));
   const int evfd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
@@ -36,11 +37,11 @@ core::Result<std::unique_ptr<CanRxLoop>> CanRxLoop::create(CanBus& bus, RxRing& 
       return core::makeError(std::string("CanRxLoop: epoll_ctl (") + bus.spec() + "): " + std::strerror(e));
     }
   }
-  return std::unique_ptr<CanRxLoop>(new CanRxLoop(bus, ring, epfd, evfd));
+  return std::unique_ptr<CanRxLoop>(new CanRxLoop(bus, ring, wake, epfd, evfd));
 }
 
-CanRxLoop::CanRxLoop(CanBus& bus, RxRing& ring, int epfd, int evfd)
-    : bus_(bus), ring_(ring), epfd_(epfd), evfd_(evfd) {}
+CanRxLoop::CanRxLoop(CanBus& bus, RxRing& ring, RxWake wake, int epfd, int evfd)
+    : bus_(bus), ring_(ring), wake_(wake), epfd_(epfd), evfd_(evfd) {}
 
 CanRxLoop::~CanRxLoop() {
   ::close(epfd_);
@@ -66,13 +67,25 @@ bool CanRxLoop::run() {
         [[maybe_unused]] const ssize_t r = ::read(evfd_, &v, sizeof v);
         return true;
       }
-      TimedFrame tf;
-      while (bus_.receive(tf.frame) == RecvStatus::kFrame) {
-        tf.t = monotonicSeconds();
-        received_.fetch_add(1, std::memory_order_relaxed);
-        if (!ring_.tryPush(tf)) dropped_.fetch_add(1, std::memory_order_relaxed);
-      }
+      drainBus();
     }
+  }
+}
+
+void CanRxLoop::drainBus() {
+  const bool can_wake = wake_.fd >= 0 && wake_.urgent != nullptr;
+  bool urgent = false;
+  TimedFrame tf;
+  while (bus_.receive(tf.frame) == RecvStatus::kFrame) {
+    tf.t = monotonicSeconds();
+    received_.fetch_add(1, std::memory_order_relaxed);
+    if (!ring_.tryPush(tf)) dropped_.fetch_add(1, std::memory_order_relaxed);
+    if (can_wake && !urgent) urgent = wake_.urgent(tf.frame);
+  }
+  if (urgent) {  // after the push: the consumer finds the frame when it wakes
+    const std::uint64_t one = 1;
+    [[maybe_unused]] const ssize_t n = ::write(wake_.fd, &one, sizeof one);
+    wakeups_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

@@ -7,6 +7,12 @@
 // time is CLOCK_MONOTONIC in seconds - the clock the control loop must use
 // too. Nothing allocates after construction; a full ring drops the frame
 // and counts it (dropped()). One run() at a time.
+//
+// Wake-up (RxWake): frames the consumer must act on before its next tick
+// (the native EStop frame) are marked by the `urgent` predicate; after
+// pushing a batch that held one, run() writes 1 to the `fd` eventfd (one
+// non-blocking write(2)), so the control loop wakes at once instead of at
+// its next period.
 #pragma once
 
 #include <atomic>
@@ -24,13 +30,20 @@ struct TimedFrame {
 
 using RxRing = onboard::SpscRing<TimedFrame, 1024>;
 
+/// Who to wake for which frames. fd < 0 or urgent == nullptr: nobody.
+struct RxWake {
+  int fd = -1;                                    ///< an eventfd owned by the caller
+  bool (*urgent)(const can::CanFrame&) = nullptr; ///< pure, called once per frame
+};
+
 /// CLOCK_MONOTONIC in seconds.
 double monotonicSeconds();
 
 class CanRxLoop {
  public:
   /// bus and ring must outlive the loop. Errors: epoll/eventfd creation.
-  static core::Result<std::unique_ptr<CanRxLoop>> create(CanBus& bus, RxRing& ring);
+  static core::Result<std::unique_ptr<CanRxLoop>> create(CanBus& bus, RxRing& ring,
+                                                         RxWake wake = {});
   ~CanRxLoop();
   CanRxLoop(const CanRxLoop&) = delete;
   CanRxLoop& operator=(const CanRxLoop&) = delete;
@@ -40,15 +53,19 @@ class CanRxLoop {
   void stop();
   std::uint64_t received() const { return received_.load(std::memory_order_relaxed); }
   std::uint64_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
+  std::uint64_t wakeups() const { return wakeups_.load(std::memory_order_relaxed); }
 
  private:
-  CanRxLoop(CanBus& bus, RxRing& ring, int epfd, int evfd);
+  CanRxLoop(CanBus& bus, RxRing& ring, RxWake wake, int epfd, int evfd);
+  void drainBus();
   CanBus& bus_;
   RxRing& ring_;
+  RxWake wake_;
   int epfd_;
   int evfd_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> dropped_{0};
+  std::atomic<std::uint64_t> wakeups_{0};
 };
 
 }  // namespace pecman::can_driver

@@ -180,6 +180,49 @@ TEST_F(ControlLoopTest, TrueThenFalseInOneDrainStillLatches) {
   EXPECT_GE(s.reset_requests, 1u);
 }
 
+// Issue 14 item 1 through the loop: an EStop assert and release from
+// another node, both in the ring before the loop wakes (the CAN receive
+// thread pokes `wake`), latch at once; the logged latency runs from the
+// frame's arrival to the EStop frame on the bus.
+TEST_F(ControlLoopTest, CanEStopAssertThenReleaseInOnePeriodLatchesAtOnce) {
+  start();
+  feedFor(0.6);
+  ASSERT_GT(forwardCommands(0), 0u);
+  const std::size_t mark = bus_.count();
+  const double t0 = monotonicSeconds();
+  ASSERT_TRUE(ch_.can_rx.tryPush(can_driver::TimedFrame{t0, native::encode(native::EStop{true, 5, 0})}));
+  ASSERT_TRUE(ch_.can_rx.tryPush(can_driver::TimedFrame{t0, native::encode(native::EStop{false, 5, 0})}));
+  ch_.wake.notify();
+  feedFor(0.3);
+  const std::size_t e = firstEStop(mark);
+  ASSERT_LT(e, bus_.count()) << "no EStop frame after assert + release";
+  EXPECT_EQ(forwardCommands(e), 0u) << "velocity commanded after the e-stop";
+  const StatusSnapshot s = status();
+  EXPECT_TRUE(s.estop.latched);
+  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
+  EXPECT_GE(loop_.stats().event_steps, 1u);
+  // Latency: arrival (t0) -> after the send; the EStop frame was sent in between.
+  EXPECT_GE(s.last_estop_latency, bus_.at(e).t - t0);
+  EXPECT_LT(s.last_estop_latency - (bus_.at(e).t - t0), 0.005);
+  std::printf("CAN assert+release -> EStop frame %.3f ms, logged latency %.3f ms\n",
+              (bus_.at(e).t - t0) * 1e3, s.last_estop_latency * 1e3);
+}
+
+// Malformed EStop frames reach the status snapshot (the DDS thread logs them).
+TEST_F(ControlLoopTest, MalformedCanEStopIsCountedAndLatches) {
+  start();
+  feedFor(0.6);
+  can::CanFrame f = native::encode(native::EStop{false, 5, 0});
+  f.dlc = 8;
+  ASSERT_TRUE(ch_.can_rx.tryPush(can_driver::TimedFrame{monotonicSeconds(), f}));
+  ch_.wake.notify();
+  feedFor(0.1);
+  const StatusSnapshot s = status();
+  EXPECT_TRUE(s.estop.latched);
+  EXPECT_EQ(s.can_estop_malformed, 1u);
+  EXPECT_EQ(s.last_malformed_estop.dlc, 8);
+}
+
 TEST_F(ControlLoopTest, CentralTimeoutTripsAtItsDeadlineNeverBefore) {
   start();
   feedFor(0.6);

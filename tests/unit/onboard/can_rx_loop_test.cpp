@@ -1,6 +1,8 @@
 #include "onboard/drivers/can/can_rx_loop.hpp"
 
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/eventfd.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -64,6 +66,55 @@ TEST(CanRxLoop, ReceiveThreadFeedsTheRingUntilStopped) {
   EXPECT_EQ((*loop)->received(), static_cast<std::uint64_t>(kN));
   EXPECT_EQ((*loop)->dropped(), 0u);
   EXPECT_LE(last_t, monotonicSeconds());
+}
+
+// Frames the predicate marks urgent write the wake eventfd (after the push);
+// others do not.
+TEST(CanRxLoop, UrgentFramesWakeTheConsumer) {
+  char tmpl[] = "/tmp/pecman-rx-XXXXXX";
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  struct Cleanup {
+    std::string root;
+    int fd;
+    ~Cleanup() {
+      ::close(fd);
+      (void)std::system(("rm -rf '" + root + "'").c_str());
+    }
+  } cleanup{tmpl, ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)};
+  ASSERT_GE(cleanup.fd, 0);
+  const std::string dir = std::string(tmpl) + "/bus";
+  auto rx_bus = openCanBus("unix:" + dir);
+  auto tx_bus = openCanBus("unix:" + dir);
+  ASSERT_TRUE(rx_bus.ok() && tx_bus.ok());
+  RxRing ring;
+  const auto urgent = [](const can::CanFrame& f) { return f.id == 0x001; };
+  auto loop = CanRxLoop::create(**rx_bus, ring, RxWake{cleanup.fd, +urgent});
+  ASSERT_TRUE(loop.ok()) << loop.error().message;
+  std::thread th([&] { (void)(*loop)->run(); });
+  const auto popWithin = [&](double s, TimedFrame& tf) {
+    const double end = monotonicSeconds() + s;
+    while (monotonicSeconds() < end) {
+      if (ring.tryPop(tf)) return true;
+      std::this_thread::yield();
+    }
+    return false;
+  };
+  std::uint64_t v = 0;
+  TimedFrame tf;
+  ASSERT_EQ((*tx_bus)->send(can::makeFrame(0x180, 8)), SendStatus::kOk);
+  ASSERT_TRUE(popWithin(2.0, tf));
+  EXPECT_LT(::read(cleanup.fd, &v, sizeof v), 0) << "woken for a non-urgent frame";
+  ASSERT_EQ((*tx_bus)->send(can::makeFrame(0x001, 4)), SendStatus::kOk);
+  ASSERT_TRUE(popWithin(2.0, tf));
+  EXPECT_EQ(tf.frame.id, 0x001u);
+  // The write follows the push: poll the eventfd for a moment.
+  pollfd pfd{cleanup.fd, POLLIN, 0};
+  ASSERT_EQ(::poll(&pfd, 1, 2000), 1);
+  ASSERT_EQ(::read(cleanup.fd, &v, sizeof v), static_cast<ssize_t>(sizeof v));
+  EXPECT_EQ(v, 1u);
+  EXPECT_EQ((*loop)->wakeups(), 1u);
+  (*loop)->stop();
+  th.join();
 }
 
 }  // namespace

@@ -97,6 +97,64 @@ TEST_F(ControlCoreTest, ExternalEStopFrameFromAnotherNode) {
   EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonExternal);
 }
 
+// Issue 14 item 1: an assert and a release from another node within one
+// control period (both frames before the next step) must still latch.
+TEST_F(ControlCoreTest, CanEStopAssertThenReleaseBeforeTheStepLatches) {
+  startFollowing();
+  ASSERT_FALSE(core_.last().estop.active);
+  core_.onCanFrame(t_ + 0.005, native::encode(native::EStop{true, 5, 2}));
+  core_.onCanFrame(t_ + 0.005, native::encode(native::EStop{false, 5, 0}));
+  feed(t_ + 0.02);
+  const TickOutput& out = core_.step(t_ + 0.02);
+  EXPECT_TRUE(out.estop.latched);
+  EXPECT_EQ(out.estop.first_reason, kReasonExternal);
+  ASSERT_GE(out.frames.size(), 2u);
+  EXPECT_TRUE(native::decodeEStop(out.frames[0])->active);
+  // Still latched on later ticks (the release is no reset) ...
+  for (int i = 2; i <= 10; ++i) {
+    feed(t_ + 0.02 * i);
+    EXPECT_TRUE(core_.step(t_ + 0.02 * i).estop.latched) << i;
+  }
+  // ... until an explicit reset, which the release allows.
+  EXPECT_EQ(core_.requestReset(t_ + 0.2), 0u);
+  feed(t_ + 0.22);
+  EXPECT_FALSE(core_.step(t_ + 0.22).estop.active);
+}
+
+// A frame on the EStop id whose flags carry only reserved bits (0x02) is
+// malformed: treated as an assert, never as a release.
+TEST_F(ControlCoreTest, CanEStopReservedFlagBitsAssert) {
+  startFollowing();
+  can::CanFrame f = native::encode(native::EStop{false, 5, 0});
+  can::putU8(f, 0, 0x02);
+  core_.onCanFrame(t_ + 0.005, f);
+  feed(t_ + 0.02);
+  EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonExternal);
+}
+
+// A frame on the EStop id with the wrong dlc is malformed: treated as
+// assert. A well-formed release afterwards lets the reset clear it.
+TEST_F(ControlCoreTest, CanEStopWrongDlcAsserts) {
+  startFollowing();
+  double t = t_;
+  for (int dlc : {0, 1, 3, 5, 8}) {
+    can::CanFrame f = native::encode(native::EStop{false, 5, 0});
+    f.dlc = static_cast<std::uint8_t>(dlc);
+    core_.onCanFrame(t + 0.005, f);
+    feed(t + 0.02);
+    const TickOutput& out = core_.step(t + 0.02);
+    EXPECT_TRUE(out.estop.latched) << "dlc " << dlc;
+    EXPECT_EQ(out.estop.first_reason, kReasonExternal) << "dlc " << dlc;
+    core_.onCanFrame(t + 0.03, native::encode(native::EStop{false, 5, 0}));
+    feed(t + 0.04);
+    core_.step(t + 0.04);
+    EXPECT_EQ(core_.requestReset(t + 0.05), 0u) << "dlc " << dlc;
+    feed(t + 0.06);
+    EXPECT_FALSE(core_.step(t + 0.06).estop.active) << "dlc " << dlc;
+    t += 0.06;
+  }
+}
+
 TEST_F(ControlCoreTest, ScanInStopZone) {
   startFollowing();
   core::LaserScan scan;
