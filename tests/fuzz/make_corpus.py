@@ -30,6 +30,28 @@ def copy(target, path):
 
 
 # --- CAN -------------------------------------------------------------------
+# can_estop_edge input: ops (tag % 4): 0 frame (selector, dlc, data), 1 step
+# (dt byte), 2 reset, 3 topic (bit 0). Selector 0: id 0x001, 2: motor heartbeat.
+def estop_frame(flags, source=5, dlc=4):
+    data = bytes([flags, source, 0x00, 0x02])[:dlc].ljust(min(dlc, 8), b"\0")
+    return bytes([0, 0, dlc]) + data
+
+
+def estop_edge_corpus():
+    step, reset = bytes([1, 199]), bytes([2])
+    seeds = {
+        "assert_release_one_period": estop_frame(1) + estop_frame(0) + step * 3 + reset + step,
+        "reserved_flag_bit": estop_frame(0x02) + step + estop_frame(0) + step + reset + step,
+        "dlc_8": estop_frame(0, dlc=8) + step + estop_frame(0) + step + reset + step,
+        "dlc_0": estop_frame(0, dlc=0) + step + reset + step,
+        "own_frames": estop_frame(1, source=0) + step + estop_frame(0, source=0) + step,
+        "topic_true_false": bytes([3, 1, 3, 0]) + step + reset + step,
+        "heartbeat_only": bytes([0, 2, 4, 2, 0, 7, 0]) + step * 2,
+    }
+    for name, data in seeds.items():
+        write("can_estop_edge", name, data)
+
+
 # can_frames input: profile byte, id u32 LE (bit 31 extended), dlc, 8 data bytes.
 def can_seed(profile, can_id, data, dlc=None, extended=False):
     raw = can_id | (1 << 31 if extended else 0)
@@ -204,6 +226,7 @@ if __name__ == "__main__":
     if OUT.exists():
         shutil.rmtree(OUT)
     can_corpus()
+    estop_edge_corpus()
     text_corpus()
     image_corpus()
     dds_corpus()
