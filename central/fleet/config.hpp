@@ -51,7 +51,7 @@ struct TimeoutsConfig {
 struct IngestConfig {
   mapping::ExtractParams extract;    ///< transform is set per robot; defaults: walls = occupied cells
   std::uint64_t max_grid_cells = std::uint64_t{64} << 20;  ///< bigger OccupancyGrids are rejected
-  std::uint64_t max_deltas = std::uint64_t{1} << 22;       ///< DeltaLog cap
+  std::uint64_t max_deltas = std::uint64_t{1} << 14;       ///< DeltaLog capacity (live entries; laggards evicted)
 };
 
 /// The thread table's sizes (the threads themselves are listed once, in

@@ -1,5 +1,6 @@
 #include "central/fleet/fleet_ingest.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "shared/core/clock.hpp"
@@ -36,14 +37,25 @@ core::Result<IngestReport> FleetIngest::ingest(int robot, const core::OccupancyG
   for (const auto& s : *fresh) {
     if (auto c = core::clipToBox(s, config_.bounds)) clipped.push_back(*c);
   }
-  std::vector<core::Segment> delta =
-      config_.mode == MapMode::kShared ? mapping::diffWalls(fleet_, clipped, diff_) : std::move(clipped);
+  std::vector<core::Segment> delta;
+  std::size_t fleet_new = 0;
+  if (config_.mode == MapMode::kShared) {
+    delta = mapping::diffWalls(fleet_, clipped, diff_);
+    fleet_new = delta.size();
+  } else {
+    // Robot i's planner needs all its new walls; the fleet map (and the
+    // coordinator) only those no robot contributed yet: those go first.
+    delta = std::move(clipped);
+    auto known = [&](const core::Segment& s) { return mapping::diffWalls(fleet_, {&s, 1}, diff_).empty(); };
+    fleet_new = static_cast<std::size_t>(
+        std::stable_partition(delta.begin(), delta.end(), [&](const core::Segment& s) { return !known(s); }) -
+        delta.begin());
+  }
   if (!delta.empty()) {
-    for (const auto& s : delta) (void)fleet_.addWall(s);  // clipped: inside the bounds
+    for (std::size_t k = 0; k < fleet_new; ++k) (void)fleet_.addWall(delta[k]);  // clipped: inside the bounds
     rep.appended = delta.size();
-    auto seq = log_.append(robot, std::move(delta));
-    if (!seq) return seq.error();
-    rep.seq = *seq;
+    rep.fleet_new = fleet_new;
+    rep.seq = log_.append(robot, std::move(delta), fleet_new);
   }
   rep.micros = sw.elapsedMicros();
   return rep;

@@ -28,6 +28,7 @@ namespace pecman::fleet {
 struct IngestReport {
   std::size_t extracted_new = 0;  ///< new walls of this robot's map (its own diff)
   std::size_t appended = 0;       ///< walls in the appended delta (0: nothing appended)
+  std::size_t fleet_new = 0;      ///< of those, new to the fleet (shared mode: all)
   std::uint64_t seq = 0;          ///< the delta's seq if appended
   double micros = 0.0;
 };
@@ -37,10 +38,11 @@ class FleetIngest {
   FleetIngest(const FleetConfig& config, DeltaLog& log);
 
   /// Ingests robot `robot`'s latest grid (in its SLAM frame). Errors: an
-  /// unknown robot index, the extraction's errors (bad grid), a full log.
+  /// unknown robot index, the extraction's errors (bad grid). The log never
+  /// refuses a delta (a full log evicts its laggards, DeltaLog).
   core::Result<IngestReport> ingest(int robot, const core::OccupancyGrid& grid);
 
-  /// Every wall appended so far (shared mode: the fleet's known walls).
+  /// The fleet's known walls: every wall new to the fleet, once.
   const core::WallMap& fleetWalls() const { return fleet_; }
 
  private:

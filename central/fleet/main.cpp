@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
                    " ms, missed slots " + std::to_string(st.dropped()) + "; plans " +
                    std::to_string(c.plans_published.load()) + ", deltas " + std::to_string(c.deltas.load()) +
                    ", rejected samples " + std::to_string(c.rejected.load()));
+  fleet::log::info((*server)->deltaLogSummary());
   server->reset();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   fleet::log::info("stopped in " + std::to_string(static_cast<int>(ms)) + " ms");

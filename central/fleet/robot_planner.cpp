@@ -2,13 +2,20 @@
 
 #include <algorithm>
 
-namespace pecman::fleet {
+#include "central/mapping/wall_diff.hpp"
 
-RobotPlanner::RobotPlanner(const FleetConfig& config, int robot, const DeltaLog& log, std::uint64_t seed,
+namespace pecman::fleet {
+namespace {
+// [m] a snapshot wall within this of a known one is already known (the
+// ingest's fleet-level tolerance for an "auto" extraction tolerance).
+constexpr double kResyncTolerance = 0.1;
+}  // namespace
+
+RobotPlanner::RobotPlanner(const FleetConfig& config, int robot, DeltaLog& log, std::uint64_t seed,
                            const core::Clock* clock)
     : config_(config),
       robot_(robot),
-      cursor_(log.cursor()),
+      cursor_(log.cursor(config.mode == MapMode::kIndependent ? robot : DeltaLog::kFleet)),
       rng_(seed),
       clock_(clock),
       pending_(config.bounds, config.wall_cell) {}
@@ -35,21 +42,28 @@ core::Result<void> RobotPlanner::setGoal(const core::Vec2& goal) {
   return {};
 }
 
-std::size_t RobotPlanner::drainDeltas(std::vector<core::Segment>& walls) {
-  std::size_t n = 0;
-  while (const WallDelta* d = cursor_.next()) {
-    if (config_.mode == MapMode::kIndependent && d->source != robot_) continue;
-    walls.insert(walls.end(), d->walls.begin(), d->walls.end());
-    ++n;
+DeltaLog::ReadReport RobotPlanner::drainDeltas(std::vector<core::Segment>& walls) {
+  const std::size_t first = walls.size();
+  auto add = [&](std::span<const core::Segment> w) { walls.insert(walls.end(), w.begin(), w.end()); };
+  const DeltaLog::ReadReport rep =
+      cursor_.read(add, [&](const WallDelta& d) { add(cursor_.wallsOf(d)); });
+  if (rep.evicted) {
+    // After an eviction the snapshot (and entries read again) repeat walls
+    // this planner has: keep only what its map does not cover yet.
+    std::vector<core::Segment> fresh(walls.begin() + static_cast<std::ptrdiff_t>(first), walls.end());
+    walls.resize(first);
+    add(mapping::diffWalls(knownWalls(), fresh, mapping::DiffParams::withTolerance(kResyncTolerance)));
   }
-  return n;
+  return rep;
 }
 
 CycleReport RobotPlanner::cycle(const CycleInput& in) {
   core::Stopwatch sw(clock_);
   CycleReport rep;
   walls_scratch_.clear();
-  rep.deltas = drainDeltas(walls_scratch_);
+  const DeltaLog::ReadReport read = drainDeltas(walls_scratch_);
+  rep.deltas = read.entries;
+  rep.resynced = read.evicted;
   rep.walls = walls_scratch_.size();
   if (in.robot) last_robot_ = in.robot;
   const int rebuilds_before = planner_ ? planner_->counters().rebuilds : 0;

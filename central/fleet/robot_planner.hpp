@@ -6,13 +6,16 @@
 //   1. drain this robot's DeltaLog cursor (independent mode: only deltas
 //      whose source is this robot) and hand the new walls to the planner
 //      (Planner::onWalls; before a goal exists they are kept in the map the
-//      planner will start from);
+//      planner will start from). After an eviction (this planner fell more
+//      than half the log's capacity behind) the read starts with a snapshot
+//      of the trimmed walls: only the walls the planner does not know yet
+//      (mapping::diffWalls against its map) are handed on, nothing is lost;
 //   2. with a pose: Planner::onObstacles(obstacles, pose, speed), which
 //      morphs the tree (SMART) and refreshes the path.
 // Goals: setGoal() validates with Planner::goalError against the walls known
 // now (outside the bounds, inside a wall -> error, the old goal stays) and
 // builds a new tree (a new goal rebuilds that robot's tree).
-// Thread safety: none (one thread owns it); it only reads the DeltaLog.
+// Thread safety: none (one thread owns it); it only reads the DeltaLog (own cursor).
 #pragma once
 
 #include <memory>
@@ -38,6 +41,7 @@ struct CycleInput {
 struct CycleReport {
   std::size_t deltas = 0;        ///< deltas read this cycle (own or applied)
   std::size_t walls = 0;         ///< walls handed to the planner
+  bool resynced = false;         ///< the read started from a snapshot after an eviction
   bool planned = false;          ///< onObstacles ran
   bool has_path = false;
   bool path_changed = false;     ///< the path differs from the previous cycle's
@@ -48,7 +52,7 @@ struct CycleReport {
 class RobotPlanner {
  public:
   /// `log` must outlive this; the cursor starts at the log's beginning.
-  RobotPlanner(const FleetConfig& config, int robot, const DeltaLog& log, std::uint64_t seed,
+  RobotPlanner(const FleetConfig& config, int robot, DeltaLog& log, std::uint64_t seed,
                const core::Clock* clock = nullptr);
 
   /// Validates and adopts a goal (shared frame), rebuilding the tree.
@@ -71,7 +75,8 @@ class RobotPlanner {
   void treeEdges(std::size_t max_edges, std::vector<core::Segment>& out) const;
 
  private:
-  std::size_t drainDeltas(std::vector<core::Segment>& walls);
+  /// Appends the new walls to `walls`; the read's report.
+  DeltaLog::ReadReport drainDeltas(std::vector<core::Segment>& walls);
 
   const FleetConfig& config_;
   int robot_;

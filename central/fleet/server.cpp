@@ -177,8 +177,18 @@ void FleetServer::runDds() {
   }
 }
 
+std::string FleetServer::deltaLogSummary() const {
+  const DeltaLog::Stats s = log_.stats();
+  return "map-delta log: " + std::to_string(s.published) + " deltas, " + std::to_string(s.trimmed) +
+         " trimmed into a base of " + std::to_string(s.base_walls) + " walls, " + std::to_string(s.blocks) +
+         " blocks live, " + std::to_string(s.evictions) + " evictions (capacity " + std::to_string(log_.capacity()) +
+         "), " + std::to_string(counters_.delta_resyncs.load()) + " resyncs";
+}
+
 void FleetServer::runIngest() {
   FleetIngest ingest(config_, log_);
+  LogThrottle full_log;
+  std::uint64_t evictions = 0;
   std::vector<std::optional<core::OccupancyGrid>> work(grids_.size());
   for (;;) {
     {
@@ -195,6 +205,12 @@ void FleetServer::runIngest() {
       if (!rep) {
         log::error(rep.error().message);
         continue;
+      }
+      if (const std::uint64_t ev = log_.stats().evictions; ev != evictions) {
+        evictions = ev;
+        full_log.warn(now(), "map-delta log full (capacity " + std::to_string(log_.capacity()) +
+                                 " entries, ingest.max_deltas): " + std::to_string(ev) +
+                                 " lagging readers evicted so far; each catches up from a snapshot of the known walls");
       }
       if (rep->appended > 0) {
         counters_.deltas.fetch_add(1, std::memory_order_relaxed);

@@ -46,6 +46,7 @@ struct ServerCounters {
   std::atomic<std::uint64_t> poses{0}, maps{0}, obstacles{0}, goals{0};
   std::atomic<std::uint64_t> rejected{0};        ///< samples rejected (bad input, unknown frame)
   std::atomic<std::uint64_t> deltas{0};          ///< deltas appended
+  std::atomic<std::uint64_t> delta_resyncs{0};   ///< reads of an evicted cursor (planners, coord) from a snapshot
   std::atomic<std::uint64_t> plans_published{0};
   std::atomic<std::uint64_t> coord_published{0};
   std::atomic<std::uint64_t> heartbeats{0};
@@ -70,6 +71,8 @@ class FleetServer {
   const ServerCounters& counters() const { return counters_; }
   const FleetState& state() const { return state_; }
   const DeltaLog& deltaLog() const { return log_; }
+  /// One line: the map-delta log's size, trimming and evictions (exit stats).
+  std::string deltaLogSummary() const;
   std::uint32_t domainId() const { return participant_.domainId(); }
   /// Planning-cycle latencies of all planner threads (valid after join()).
   CycleStats planStats() const;
@@ -100,6 +103,7 @@ class FleetServer {
   void publishPlan(Planning& p, bool changed, double now);
   void publishTree(Planning& p);
   void coordStep(CoordLoop& loop, double now);
+  void coordWalls(CoordLoop& loop);
 
   /// Sleeps until `deadline` (steady) or a stop request; false if stopping.
   bool waitUntil(std::chrono::steady_clock::time_point deadline);

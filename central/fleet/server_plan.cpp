@@ -110,6 +110,11 @@ void FleetServer::planRobot(Planning& p, double t) {
   in.speed = self.vel.norm();
   in.obstacles = p.obstacles;
   const CycleReport rep = p.planner->cycle(in);
+  if (rep.resynced) {
+    counters_.delta_resyncs.fetch_add(1, std::memory_order_relaxed);
+    log::warn(name + ": fell behind the map-delta log (evicted); caught up from a snapshot, " +
+              std::to_string(rep.walls) + " walls new to its planner");
+  }
   if (!rep.planned) return;
   const bool at_goal = p.planner->atGoal(self.pose.position());
   state_.setPath(i, p.planner->path(), at_goal, p.planner->goal());
@@ -189,10 +194,23 @@ void FleetServer::runCoord() {
   }
 }
 
-void FleetServer::coordStep(CoordLoop& loop, double t) {
-  while (const WallDelta* d = loop.cursor.next()) {
-    for (const auto& s : d->walls) (void)loop.walls.addWall(s);
+void FleetServer::coordWalls(CoordLoop& loop) {
+  // Walls new to the fleet. After an eviction the coordinator's map starts
+  // again from the snapshot: it only feeds the King rules and the markers.
+  std::vector<core::Segment> fresh;
+  auto add = [&](std::span<const core::Segment> w) { fresh.insert(fresh.end(), w.begin(), w.end()); };
+  const DeltaLog::ReadReport rep = loop.cursor.read(add, [&](const WallDelta& d) { add(loop.cursor.wallsOf(d)); });
+  if (rep.evicted) {
+    counters_.delta_resyncs.fetch_add(1, std::memory_order_relaxed);
+    log::warn("coord: fell behind the map-delta log; wall map rebuilt from a snapshot of " +
+              std::to_string(fresh.size()) + " walls");
+    loop.walls = core::WallMap(config_.bounds, config_.wall_cell);
   }
+  for (const auto& s : fresh) (void)loop.walls.addWall(s);
+}
+
+void FleetServer::coordStep(CoordLoop& loop, double t) {
+  coordWalls(loop);
   const std::size_t n = config_.robots.size();
   loop.agents.clear();
   loop.index.clear();

@@ -8,8 +8,8 @@
 //   spin with yield, and the time is end to end: the writer publishes N
 //   deltas and every reader has consumed all N.
 //   Readers keep what they receive (a planner keeps every wall it applies):
-//   the log retains its entries by design, the queue readers retain their
-//   shared_ptrs, so both sides pay for the same memory. glibc is told not to
+//   the log retains its entries until every reader passed them (then folds
+//   them into its base), the queue readers retain their shared_ptrs. glibc is told not to
 //   hand freed heap back to the kernel between iterations (M_TRIM_THRESHOLD,
 //   M_MMAP_THRESHOLD), so iterations after the first measure the work, not
 //   page faults (touching fresh memory costs ~170 ms per 16 MB on this VM,
@@ -63,15 +63,13 @@ void BM_DeltaLogBroadcast(benchmark::State& state) {
     for (int r = 0; r < readers; ++r) {
       ts.emplace_back([&] {
         auto c = log.cursor();
+        (void)c.read([](auto) {}, [](const WallDelta&) {});  // registered at entry 0: no snapshot later
         ready.fetch_add(1);
         std::uint64_t n = 0, s = 0;
         while (n < kDeltas) {
-          if (const WallDelta* d = c.next()) {
-            s += d->walls.size();
-            ++n;
-          } else {
-            std::this_thread::yield();
-          }
+          const auto rep = c.read([](auto) {}, [&](const WallDelta& d) { s += d.walls.size(); });
+          n += rep.entries;
+          if (rep.entries == 0) std::this_thread::yield();
         }
         sum.fetch_add(s);
       });

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "central/fleet/fleet_ingest.hpp"
+#include "tests/unit/fleet/delta_log_testing.hpp"
 #include "central/mapping/testing/synthetic_grid.hpp"
 
 namespace pecman::fleet {
@@ -49,8 +50,9 @@ TEST(FleetIngest, WallsArriveInThePlanningFrame) {
   ASSERT_TRUE(rep.ok()) << rep.error().message;
   ASSERT_EQ(log.size(), 1u);
   auto cur = log.cursor();
-  const WallDelta* d = cur.next();
-  ASSERT_NE(d, nullptr);
+  const auto entries = testing::readEntries(cur);
+  ASSERT_EQ(entries.size(), 1u);
+  const WallDelta* d = &entries[0];
   EXPECT_EQ(d->source, 0);
   ASSERT_FALSE(d->walls.empty());
   // Cell centres: y = 5.05 m in the grid frame -> 8.05 m in "map"; x 1.05..9.05 -> 3.05..11.05.
@@ -65,8 +67,9 @@ TEST(FleetIngest, RotatedRobotFrameIsRotatedIntoTheSharedFrame) {
   FleetIngest ingest(c, log);
   ASSERT_TRUE(ingest.ingest(0, wallGrid()).ok());
   auto cur = log.cursor();
-  const WallDelta* d = cur.next();
-  ASSERT_NE(d, nullptr);
+  const auto entries = testing::readEntries(cur);
+  ASSERT_EQ(entries.size(), 1u);
+  const WallDelta* d = &entries[0];
   // (x, 5.05) -> (-5.05, x): a vertical wall at x = -5.05.
   EXPECT_LT(maxDistanceToLine(d->walls, core::Segment{core::Vec2(-5.05, 1.05), core::Vec2(-5.05, 9.05)}), 0.2);
 }
@@ -86,9 +89,9 @@ TEST(FleetIngest, RepeatedGridGivesNoDeltaAndGrowthOnlyTheNewPart) {
   ASSERT_TRUE(rep.ok());
   ASSERT_EQ(log.size(), 2u);
   auto cur = log.cursor();
-  (void)cur.next();
-  const WallDelta* d = cur.next();
-  ASSERT_NE(d, nullptr);
+  const auto entries = testing::readEntries(cur);
+  ASSERT_EQ(entries.size(), 2u);
+  const WallDelta* d = &entries[1];
   EXPECT_LT(maxDistanceToLine(d->walls, core::Segment{core::Vec2(4.05, 4.05), core::Vec2(4.05, 7.05)}), 0.2);
 }
 
@@ -112,8 +115,23 @@ TEST(FleetIngest, IndependentModeKeepsEachRobotsWallsApart) {
   ASSERT_TRUE(ingest.ingest(1, wallGrid()).ok());
   ASSERT_EQ(log.size(), 2u);
   auto cur = log.cursor();
-  EXPECT_EQ(cur.next()->source, 0);
-  EXPECT_EQ(cur.next()->source, 1);
+  const auto entries = testing::readEntries(cur);
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].source, 0);
+  EXPECT_EQ(entries[1].source, 1);
+  // Robot 2's planner needs the wall, but the fleet knew it already: the
+  // fleet map (and the coordinator's) hold it once, not once per robot.
+  EXPECT_EQ(entries[0].fleet_new, entries[0].walls.size());
+  EXPECT_EQ(entries[1].fleet_new, 0u);
+  EXPECT_EQ(ingest.fleetWalls().size(), entries[0].walls.size());
+  auto coord = log.cursor(DeltaLog::kFleet);
+  std::size_t fleet_walls = 0;
+  (void)coord.read([](auto) {}, [&](const WallDelta& d) { fleet_walls += coord.wallsOf(d).size(); });
+  EXPECT_EQ(fleet_walls, entries[0].walls.size());
+  auto robot2 = log.cursor(1);
+  const auto own = testing::readEntries(robot2);
+  ASSERT_EQ(own.size(), 1u);
+  EXPECT_EQ(robot2.wallsOf(own[0]).size(), entries[1].walls.size());
 }
 
 TEST(FleetIngest, WallsOutsideThePlanningBoundsAreClipped) {
@@ -123,8 +141,9 @@ TEST(FleetIngest, WallsOutsideThePlanningBoundsAreClipped) {
   FleetIngest ingest(c, log);
   ASSERT_TRUE(ingest.ingest(0, wallGrid()).ok());
   auto cur = log.cursor();
-  const WallDelta* d = cur.next();
-  ASSERT_NE(d, nullptr);
+  const auto entries = testing::readEntries(cur);
+  ASSERT_EQ(entries.size(), 1u);
+  const WallDelta* d = &entries[0];
   for (const auto& s : d->walls) {
     EXPECT_LE(s.a.x(), 7.0 + 1e-9);
     EXPECT_LE(s.b.x(), 7.0 + 1e-9);

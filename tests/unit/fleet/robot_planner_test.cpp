@@ -52,7 +52,7 @@ TEST(RobotPlanner, PlansToTheGoalAndAroundANewWall) {
   EXPECT_EQ(rp.path().front(), *in.robot);
   EXPECT_LT(core::dist(rp.path().back(), core::Vec2(17, 10)), 1e-9);
   EXPECT_FALSE(pathClearOf(rp.path(), kWall, c.planner.clearance)) << "test premise: the straight path crosses";
-  ASSERT_TRUE(log.append(1, {kWall}).ok());  // robot2 found the wall (shared mode)
+  (void)log.append(1, {kWall});  // robot2 found the wall (shared mode)
   rep = rp.cycle(in);
   EXPECT_EQ(rep.deltas, 1u);
   EXPECT_EQ(rep.walls, 1u);
@@ -67,8 +67,8 @@ TEST(RobotPlanner, IndependentModeIgnoresOtherRobotsWalls) {
   const FleetConfig c = smallConfig(MapMode::kIndependent);
   DeltaLog log;
   RobotPlanner rp(c, 0, log, 7);
-  ASSERT_TRUE(log.append(1, {kWall}).ok());
-  ASSERT_TRUE(log.append(0, {core::Segment{core::Vec2(1, 1), core::Vec2(2, 1)}}).ok());
+  (void)log.append(1, {kWall});
+  (void)log.append(0, {core::Segment{core::Vec2(1, 1), core::Vec2(2, 1)}});
   CycleInput in;
   const CycleReport rep = rp.cycle(in);  // no goal, no pose: walls only
   EXPECT_EQ(rep.deltas, 1u);
@@ -77,10 +77,29 @@ TEST(RobotPlanner, IndependentModeIgnoresOtherRobotsWalls) {
   EXPECT_EQ(rp.deltasRead(), 2u);
 }
 
+TEST(RobotPlanner, AnEvictedPlannerCatchesUpFromTheSnapshotWithoutDuplicates) {
+  const FleetConfig c = smallConfig(MapMode::kShared);
+  DeltaLog log(2 * DeltaLog::kBlockSize);
+  RobotPlanner rp(c, 0, log, 7);
+  (void)log.append(1, {kWall});
+  CycleInput in;
+  EXPECT_EQ(rp.cycle(in).walls, 1u);
+  // The planner stalls while 3 blocks of deltas arrive (kWall again, as a
+  // second robot would report it in independent mode, and one new wall).
+  const core::Segment other{core::Vec2(2, 5), core::Vec2(6, 5)};
+  for (std::uint64_t k = 1; k <= 3 * DeltaLog::kBlockSize; ++k) (void)log.append(1, {k == 100 ? other : kWall});
+  ASSERT_EQ(log.stats().evictions, 1u);
+  const CycleReport rep = rp.cycle(in);
+  EXPECT_TRUE(rep.resynced);
+  EXPECT_EQ(rep.walls, 1u);  // only `other` is new to it
+  EXPECT_EQ(rp.knownWalls().size(), 2u);
+  EXPECT_FALSE(rp.cycle(in).resynced);
+}
+
 TEST(RobotPlanner, GoalInsideAWallIsRejectedAndTheOldGoalStays) {
   const FleetConfig c = smallConfig(MapMode::kShared);
   DeltaLog log;
-  ASSERT_TRUE(log.append(0, {kWall}).ok());
+  (void)log.append(0, {kWall});
   RobotPlanner rp(c, 0, log, 7);
   auto bad = rp.setGoal(core::Vec2(10.1, 10));  // walls arrived before: checked against them
   ASSERT_FALSE(bad.ok());
