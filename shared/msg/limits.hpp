@@ -4,8 +4,9 @@
 // a huge or hostile message from being copied into (and processed as) plain
 // types: a grid of 2^32 x 2^32 cells, a million-pose path, metre values of
 // 1e300. Exceeding a limit is an error naming the field, never a crash.
-// To also cap what Cyclone itself accepts, set Internal/MaxSampleSize in the
-// Cyclone XML (docs/DDS.md).
+// Cyclone's own cap, Internal/MaxSampleSize in config/dds/cyclonedds-loopback.xml,
+// is sized from these limits (the largest legitimate sample; docs/DDS.md):
+// change both together (DdsMaxSampleSize.* checks the pair).
 #pragma once
 
 #include <cstddef>
