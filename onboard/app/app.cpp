@@ -167,12 +167,16 @@ std::string OnboardApp::summary() const {
   const LoopStats& s = control_->stats();
   const PerceptionStats& p = perception_->stats();
   const can_driver::BusHealth h = bus_->health();
+  const DdsNode::Rejected bad = dds_->rejected();
   std::ostringstream o;
   o << "stats ticks=" << s.ticks << " event_steps=" << s.event_steps << " overruns=" << s.overruns
     << " estops=" << s.estops << " can_tx=" << h.tx_frames << " can_rx=" << h.rx_frames
     << " can_tx_errors=" << s.can_tx_errors << " rx_dropped=" << rx_->dropped()
     << " heartbeats=" << dds_->heartbeatsSent() << " scans=" << p.scans << " maps=" << p.maps
     << " walls=" << p.walls << " obstacle_msgs=" << p.obstacle_msgs << "\n"
+    << "stats rejected plans=" << bad.plans << " poses=" << bad.poses << " coord=" << bad.coord
+    << " central_beats=" << bad.central << " scans=" << perception_->rejectedScans()
+    << " maps=" << perception_->rejectedMaps() << "\n"
     << "stats loop_lateness " << s.lateness.summary() << "\n"
     << "stats loop_period_error " << s.period_error.summary() << "\n"
     << "stats loop_step_time " << s.step_time.summary() << "\n"

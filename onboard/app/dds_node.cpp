@@ -79,7 +79,7 @@ void DdsNode::onPlan() {
   (void)plan_->take([&](const msg::idl::Path& m, const dds::SampleInfo&) {
     PlanSlot& s = ch_.plan.back();
     if (auto r = planFromDds(m, c_.map_frame, s.points); !r) {
-      if (bad_plan_.shouldLog()) log_.warn("%s rejected (%llu so far): %s", c_.topic("plan").c_str(), static_cast<unsigned long long>(bad_plan_.count), r.error().message.c_str());
+      if (bad_plan_.shouldLog(monotonicSeconds())) log_.warn("%s rejected (%llu so far): %s", c_.topic("plan").c_str(), static_cast<unsigned long long>(bad_plan_.count()), r.error().message.c_str());
       return;
     }
     s.t = monotonicSeconds();
@@ -91,7 +91,7 @@ void DdsNode::onPose() {
   (void)pose_->take([&](const msg::idl::PoseStamped& m, const dds::SampleInfo&) {
     auto p = poseFromDds(m, c_.map_frame);
     if (!p) {
-      if (bad_pose_.shouldLog()) log_.warn("%s rejected (%llu so far): %s", c_.topic("tracked_pose").c_str(), static_cast<unsigned long long>(bad_pose_.count), p.error().message.c_str());
+      if (bad_pose_.shouldLog(monotonicSeconds())) log_.warn("%s rejected (%llu so far): %s", c_.topic("tracked_pose").c_str(), static_cast<unsigned long long>(bad_pose_.count()), p.error().message.c_str());
       return;
     }
     const double t = monotonicSeconds();
@@ -106,7 +106,7 @@ void DdsNode::onCoord() {
   (void)coord_->take([&](const msg::idl::CoordCommand& m, const dds::SampleInfo&) {
     auto cmd = coordFromDds(m, c_.robot, c_.map_frame);
     if (!cmd) {
-      if (bad_coord_.shouldLog()) log_.warn("%s rejected (%llu so far): %s", c_.topic("coord").c_str(), static_cast<unsigned long long>(bad_coord_.count), cmd.error().message.c_str());
+      if (bad_coord_.shouldLog(monotonicSeconds())) log_.warn("%s rejected (%llu so far): %s", c_.topic("coord").c_str(), static_cast<unsigned long long>(bad_coord_.count()), cmd.error().message.c_str());
       return;
     }
     ch_.coord.back() = CoordSlot{monotonicSeconds(), *cmd};
@@ -120,8 +120,8 @@ void DdsNode::onCentral() {
     // SHUTTING_DOWN beats do not (they age out like a lost heartbeat).
     if (m.state == 0 || (m.state == 1 && c_.central_degraded_ok)) {
       ch_.central_t.store(monotonicSeconds(), std::memory_order_release);
-    } else if (bad_central_.shouldLog()) {
-      log_.warn("%s: central reports state %u: not counted as alive", c_.central_heartbeat_topic.c_str(), m.state);
+    } else if (bad_central_.shouldLog(monotonicSeconds())) {
+      log_.warn("%s: central reports state %u: not counted as alive (%llu such beats so far)", c_.central_heartbeat_topic.c_str(), m.state, static_cast<unsigned long long>(bad_central_.count()));
     }
   });
 }

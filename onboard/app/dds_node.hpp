@@ -32,18 +32,13 @@
 #include "onboard/app/config.hpp"
 #include "onboard/app/convert.hpp"
 #include "onboard/app/log.hpp"
+#include "onboard/app/reject_counter.hpp"
 #include "shared/core/wall_map.hpp"
 #include "shared/msg/dds/endpoint.hpp"
 #include "shared/msg/dds/waitset.hpp"
 #include "shared/perception/residual_tracker.hpp"
 
 namespace pecman::onboard::app {
-
-/// Rejected samples are logged the first time and then every 100th time.
-struct RejectCounter {
-  std::uint64_t count = 0;
-  bool shouldLog() { return count++ % 100 == 0; }
-};
 
 class DdsNode {
  public:
@@ -54,6 +49,13 @@ class DdsNode {
   core::Result<void> run();
   void requestStop() { ws_.requestStop(); }
   std::uint64_t heartbeatsSent() const { return hb_seq_; }
+  /// Samples rejected so far (bad content or frame; the exit stats).
+  struct Rejected {
+    std::uint64_t plans = 0, poses = 0, coord = 0, central = 0;
+  };
+  Rejected rejected() const {
+    return Rejected{bad_plan_.count(), bad_pose_.count(), bad_coord_.count(), bad_central_.count()};
+  }
 
  private:
   DdsNode(const OnboardConfig& c, Channels& ch, const Logger& log, dds::WaitSet ws);
@@ -102,6 +104,8 @@ class PerceptionNode {
   core::Result<void> run() { return ws_.run(); }
   void requestStop() { ws_.requestStop(); }
   const PerceptionStats& stats() const { return stats_; }
+  std::uint64_t rejectedScans() const { return bad_scan_.count(); }
+  std::uint64_t rejectedMaps() const { return bad_map_.count(); }
 
  private:
   PerceptionNode(const OnboardConfig& c, Channels& ch, const Logger& log, dds::WaitSet ws);

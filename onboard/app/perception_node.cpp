@@ -80,7 +80,7 @@ void PerceptionNode::onMap() {
     }
   }
   if (!walls) {
-    if (bad_map_.shouldLog()) log_.warn("%s rejected: %s", c_.topic("map").c_str(), walls.error().message.c_str());
+    if (bad_map_.shouldLog(monotonicSeconds())) log_.warn("%s rejected (%llu so far): %s", c_.topic("map").c_str(), static_cast<unsigned long long>(bad_map_.count()), walls.error().message.c_str());
     return;
   }
   walls_.emplace(std::move(*walls));
@@ -91,7 +91,7 @@ void PerceptionNode::onScan() {
   bool have = false;
   (void)scan_->take([&](const msg::idl::LaserScan& m, const dds::SampleInfo&) {
     if (auto r = scanFromDds(m, c_.scan_frame, scan_buf_); !r) {
-      if (bad_scan_.shouldLog()) log_.warn("%s rejected: %s", c_.topic("scan").c_str(), r.error().message.c_str());
+      if (bad_scan_.shouldLog(monotonicSeconds())) log_.warn("%s rejected (%llu so far): %s", c_.topic("scan").c_str(), static_cast<unsigned long long>(bad_scan_.count()), r.error().message.c_str());
       return;
     }
     scan_stamp_ = msg::RosTime{m.header.stamp.sec, m.header.stamp.nanosec};

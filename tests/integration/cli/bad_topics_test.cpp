@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -195,6 +196,14 @@ TEST_F(BadTopics, OnboardSurvivesBadSamplesOnEveryTopic) {
   EXPECT_NE(log.find("/robot1/coord rejected"), std::string::npos) << "bad coord commands were not reported";
   EXPECT_EQ(terminate(pid_), 0);
   pid_ = -1;
+  // The exit stats count every rejection (the log lines are rate-limited).
+  const std::string final_log = slurp(dir_ / "log.txt");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(final_log, m, std::regex("stats rejected plans=([0-9]+) poses=([0-9]+) coord=([0-9]+)")))
+      << "no rejection counts in the exit stats";
+  EXPECT_GE(std::stoull(m[1]), 2u) << "plans";  // reliable, depth 1: not every one is taken
+  EXPECT_GE(std::stoull(m[2]), 2u) << "poses";
+  EXPECT_GE(std::stoull(m[3]), 1u) << "coord";
 }
 
 }  // namespace
