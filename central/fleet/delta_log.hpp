@@ -27,11 +27,11 @@
 // resync, counted) and goes on with the live entries: nothing is lost, the
 // writer never blocks and never refuses an append. A new cursor starts the
 // same way (snapshot, then entries), so it also sees every wall.
-// Eviction handshake (Dekker, seq_cst): a reader sets busy_ then loads
-// evicted_; the writer sets evicted_ then loads busy_. If it sees busy_, the
+// Eviction handshake (Dekker, seq_cst): a reader sets `busy` then loads
+// `evicted`; the writer sets `evicted` then loads `busy`. If it sees `busy`, the
 // reader may be reading blocks: its position still pins them this round.
-// Otherwise the reader's next read sees evicted_ before touching a block.
-// So a reader caught inside read() cannot be evicted that round: read
+// Otherwise the reader's next read sees `evicted` before touching a block.
+// So a reader caught inside read() keeps its blocks that round: read
 // callbacks must be short (copy the walls out; plan afterwards).
 // The mutex guards only the slow paths: cursor registration, resync, and the
 // writer's once-per-block trim; never a reader's ordinary read.
