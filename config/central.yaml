@@ -14,7 +14,8 @@ dds:
 planning:
   frame: map
   bounds: [-20.0, -20.0, 20.0, 20.0]   # planning area in "map": xmin, ymin, xmax, ymax [m]
-  wall_cell: 1.0                       # wall grid-index cell [m]
+  wall_cell: 1.0                       # wall grid-index cell [m], 0.01..1000
+  max_grid_mb: 1024                    # bound on the grids of all robots [MiB] (docs/CENTRAL.md)
   mode: shared                         # shared | independent (PECMAN Phase 2)
   strategy: lazy-eager                 # full | eager | lazy-eager | swift (Phase 3)
   seed: 1

@@ -1,11 +1,15 @@
 #include "central/fleet/config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "central/fleet/yaml_reader.hpp"
+#include "central/planner/tree_grid.hpp"
+#include "shared/core/wall_map_grid.hpp"
+#include "shared/core/walls_io.hpp"
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
+#include "shared/infra/yaml_document.hpp"
 
 namespace pecman::fleet {
 namespace {
@@ -46,16 +50,17 @@ Result<void> readPlanner(const Reader& r, planner::Params& p) {
 }
 
 Result<void> readPlanning(const Reader& r, FleetConfig& c) {
-  if (auto k = r.expectKeys({"frame", "bounds", "wall_cell", "mode", "strategy", "seed", "goal_tolerance",
-                             "planner"});
+  if (auto k = r.expectKeys({"frame", "bounds", "wall_cell", "max_grid_mb", "mode", "strategy",
+                             "seed", "goal_tolerance", "planner"});
       !k) {
     return k;
   }
   std::string mode = toString(c.mode), strategy = planner::toString(c.planner.strategy);
   std::int64_t seed = static_cast<std::int64_t>(c.seed);
   if (auto e = firstError({r.string("frame", c.planning_frame), r.number("wall_cell", c.wall_cell),
-                           r.string("mode", mode), r.string("strategy", strategy),
-                           r.integer("seed", 0, INT64_MAX, seed), r.number("goal_tolerance", c.goal_tolerance)});
+                           r.number("max_grid_mb", c.max_grid_mb), r.string("mode", mode),
+                           r.string("strategy", strategy), r.integer("seed", 0, INT64_MAX, seed),
+                           r.number("goal_tolerance", c.goal_tolerance)});
       !e) {
     return e;
   }
@@ -277,12 +282,72 @@ core::Error keyErr(const FleetConfig& c, const std::string& key, const std::stri
 
 const char* toString(MapMode m) { return m == MapMode::kShared ? "shared" : "independent"; }
 
+double gridBytes(const FleetConfig& c) {
+  // An empty wall-index cell is one std::vector; a node-grid cell one vector
+  // plus its flag and mark bytes (planner/tree.hpp).
+  constexpr double kWallCellBytes = sizeof(std::vector<std::uint32_t>);
+  constexpr double kTreeCellBytes = sizeof(std::vector<std::uint32_t>) + 5.0;
+  const double walls =
+      static_cast<double>(core::wallMapGridCells(c.bounds, c.wall_cell)) * kWallCellBytes;
+  const double tree =
+      static_cast<double>(planner::treeGridCells(c.bounds, c.planner.nodeCell())) * kTreeCellBytes;
+  const double n = static_cast<double>(c.robots.size());
+  return walls * (2.0 + 3.0 * n) + tree * n;
+}
+
 int FleetConfig::robotIndex(std::string_view name) const {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i].name == name) return static_cast<int>(i);
   }
   return -1;
 }
+
+namespace {
+
+// Coordinates and cells the server can represent (as the world and the walls
+// format: |x|, |y| <= 1e6 m, extents <= 1e5 m), and grids that fit
+// planning.max_grid_mb.
+Result<void> validateGeometry(const FleetConfig& c) {
+  const core::Box& b = c.bounds;
+  for (const double v : {b.min.x(), b.min.y(), b.max.x(), b.max.y()}) {
+    if (!(std::abs(v) <= core::kMaxMapOrigin)) {
+      return keyErr(c, "planning.bounds",
+                    "expected coordinates within +-1e6 m, got " + std::to_string(v));
+    }
+  }
+  if (!(b.width() <= core::kMaxMapExtent) || !(b.height() <= core::kMaxMapExtent)) {
+    return keyErr(c, "planning.bounds", "expected a width and height of at most 100000 m");
+  }
+  if (!(c.wall_cell >= 0.01 && c.wall_cell <= 1000.0)) {
+    return keyErr(c, "planning.wall_cell",
+                  "expected metres in [0.01, 1000], got " + std::to_string(c.wall_cell));
+  }
+  for (std::size_t i = 0; i < c.robots.size(); ++i) {
+    const core::Pose2& t = c.robots[i].transform;
+    const std::string key = "robots[" + std::to_string(i) + "].transform.";
+    if (!(std::abs(t.x) <= core::kMaxMapOrigin))
+      return keyErr(c, key + "x", "expected metres within +-1e6");
+    if (!(std::abs(t.y) <= core::kMaxMapOrigin))
+      return keyErr(c, key + "y", "expected metres within +-1e6");
+    if (!(std::abs(t.yaw) <= 100.0)) return keyErr(c, key + "yaw", "expected radians within +-100");
+  }
+  if (!(c.max_grid_mb > 0.0 && c.max_grid_mb <= 1.0e6)) {
+    return keyErr(c, "planning.max_grid_mb", "expected MiB in (0, 1e6]");
+  }
+  const double mb = gridBytes(c) / (1024.0 * 1024.0);
+  if (mb > c.max_grid_mb) {
+    const std::size_t n = c.robots.size();
+    return keyErr(c, "planning.max_grid_mb",
+                  "the grids for " + std::to_string(n) + (n == 1 ? " robot" : " robots") +
+                      " need " + std::to_string(static_cast<long long>(std::ceil(mb))) +
+                      " MiB, more than " + std::to_string(static_cast<long long>(c.max_grid_mb)) +
+                      "; use smaller planning.bounds, a coarser planning.wall_cell or "
+                      "planner.node_cell, or raise planning.max_grid_mb");
+  }
+  return {};
+}
+
+}  // namespace
 
 Result<void> validate(const FleetConfig& c) {
   auto positive = [&](double v, const char* key) -> Result<void> {
@@ -310,6 +375,7 @@ Result<void> validate(const FleetConfig& c) {
   mapping::ExtractParams x = c.ingest.extract;
   if (auto p = x.validate(); !p) return keyErr(c, "ingest", p.error().message);
   if (c.robots.empty()) return keyErr(c, "robots", "expected at least one robot");
+  if (auto g = validateGeometry(c); !g) return g;
   std::set<std::string> names;
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     const RobotConfig& r = c.robots[i];
@@ -338,29 +404,27 @@ Result<void> validate(const FleetConfig& c) {
 Result<FleetConfig> parseConfig(std::string_view yaml, std::string_view source) {
   FleetConfig c;
   c.source = std::string(source);
-  YAML::Node root;
+  auto root = infra::parseYaml(yaml, source);  // duplicate keys refused here
+  if (!root) return root.error();
+  if (!root->IsMap())
+    return core::makeError(infra::printable(c.source) +
+                           ": expected a YAML mapping at the top level");
   try {
-    root = YAML::Load(std::string(yaml));
+    if (auto e = readSections(Reader(*root, "", c.source), c); !e)
+      return infra::printableError(e.error());
   } catch (const YAML::Exception& e) {
-    return core::makeError(c.source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
+    return infra::printableError(
+        core::makeError(c.source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
   }
-  if (!root.IsMap()) return core::makeError(c.source + ": expected a YAML mapping at the top level");
-  try {
-    if (auto e = readSections(Reader(root, "", c.source), c); !e) return e.error();
-  } catch (const YAML::Exception& e) {
-    return core::makeError(c.source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (auto e = validate(c); !e) return e.error();
+  if (auto e = validate(c); !e) return infra::printableError(e.error());
   return c;
 }
 
 Result<FleetConfig> loadConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::makeError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().size() > (std::size_t{1} << 20)) return core::makeError(path + ": larger than 1 MiB");
-  return parseConfig(ss.str(), path);
+  // Regular files only, at most 1 MiB: a FIFO or /dev/zero is refused, never read.
+  auto text = infra::readRegularFile(path, infra::kMaxConfigBytes);
+  if (!text) return text.error();
+  return parseConfig(*text, path);
 }
 
 }  // namespace pecman::fleet

@@ -68,7 +68,10 @@ struct FleetConfig {
   std::vector<RobotConfig> robots;
   std::string planning_frame = "map";
   core::Box bounds{core::Vec2(-50.0, -50.0), core::Vec2(50.0, 50.0)};  ///< planning area
-  double wall_cell = 1.0;            ///< WallMap grid cell [m]
+  double wall_cell = 1.0;  ///< WallMap grid cell [m], in [0.01, 1000]
+  /// Bound on the server's grid memory (wall indexes and node grids, all
+  /// robots; gridBytes()) [MiB]: bounds and cells that need more are refused.
+  double max_grid_mb = 1024.0;
   MapMode mode = MapMode::kShared;
   planner::Params planner;           ///< paper defaults; planner.strategy from `strategy`
   std::uint64_t seed = 1;            ///< planner RNG seeds (robot i: split(i))
@@ -98,5 +101,11 @@ core::Result<FleetConfig> parseConfig(std::string_view yaml, std::string_view so
 core::Result<FleetConfig> loadConfig(const std::string& path);
 /// The cross-field checks parseConfig runs (usable on a config built in code).
 core::Result<void> validate(const FleetConfig& c);
+/// Peak memory of the grids this config makes the server allocate [bytes]:
+/// the ingest and coordination wall indexes, per robot the planner's wall
+/// index, the walls-before-the-goal index and the copy a re-plan makes
+/// (core::wallMapGridCells each), and the planner's node grid
+/// (planner::treeGridCells).
+double gridBytes(const FleetConfig& c);
 
 }  // namespace pecman::fleet

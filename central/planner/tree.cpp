@@ -1,18 +1,36 @@
 #include "central/planner/tree.hpp"
+#include "central/planner/tree_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace pecman::planner {
 
+namespace {
+
+// Keep the grid within ~4M cells whatever the map size.
+double clampedCell(const core::Box& bounds, double cell) {
+  const double area = std::max(bounds.width() * bounds.height(), 1e-6);
+  return std::max(std::max(cell, 1e-3), std::sqrt(area / 4.0e6));
+}
+
+int cellsAlong(double extent, double inv_cell) {
+  return std::max(1, static_cast<int>(std::ceil(extent * inv_cell)));
+}
+
+}  // namespace
+
+std::size_t treeGridCells(const core::Box& bounds, double cell) {
+  const double inv = 1.0 / clampedCell(bounds, cell);
+  return static_cast<std::size_t>(cellsAlong(bounds.width(), inv)) *
+         static_cast<std::size_t>(cellsAlong(bounds.height(), inv));
+}
+
 Tree::Tree(const core::Box& bounds, double cell) : bounds_(bounds) {
-  cell_ = std::max(cell, 1e-3);
-  // Keep the grid within ~4M cells whatever the map size.
-  const double area = std::max(bounds_.width() * bounds_.height(), 1e-6);
-  cell_ = std::max(cell_, std::sqrt(area / 4.0e6));
+  cell_ = clampedCell(bounds_, cell);
   inv_cell_ = 1.0 / cell_;
-  nx_ = std::max(1, static_cast<int>(std::ceil(bounds_.width() * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(bounds_.height() * inv_cell_)));
+  nx_ = cellsAlong(bounds_.width(), inv_cell_);
+  ny_ = cellsAlong(bounds_.height(), inv_cell_);
   cells_.resize(static_cast<std::size_t>(nx_) * ny_);
   bnx_ = (nx_ + kBlock - 1) / kBlock;
   bny_ = (ny_ + kBlock - 1) / kBlock;

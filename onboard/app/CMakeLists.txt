@@ -10,7 +10,7 @@ pecman_add_library(onboard_app
           channels.cpp control_loop.cpp dds_node.cpp perception_node.cpp app.cpp cli.cpp
   DEPS pecman::onboard_core pecman::can_driver pecman::perception pecman::dds pecman::sd_notify
        Threads::Threads
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml yaml-cpp)
 
 add_executable(pecman-onboard main.cpp)
 target_link_libraries(pecman-onboard PRIVATE pecman::onboard_app pecman::warnings)

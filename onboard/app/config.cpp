@@ -2,12 +2,13 @@
 
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "onboard/app/yaml_section.hpp"
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
+#include "shared/infra/yaml_document.hpp"
 #include "shared/msg/dds/topic_names.hpp"
 
 namespace pecman::onboard::app {
@@ -125,6 +126,12 @@ void readFollower(YamlSection& root, OnboardConfig& c) {
 
 std::uint32_t readEnabled(YamlSection& s) {
   const auto names = s.list("enabled", {"all"});
+  if (names.empty()) {
+    // [] would switch every e-stop source off and still report "ok".
+    s.fail("enabled",
+           "an empty list switches every e-stop source off; list the sources to keep "
+           "(all, or e.g. [external, motor_fault])");
+  }
   std::uint32_t mask = 0;
   for (const auto& n : names) {
     if (n == "all") {
@@ -305,14 +312,10 @@ core::Result<OnboardConfig> parseConfig(std::string_view yaml, std::string_view 
                                         const ConfigOverrides& ov) {
   OnboardConfig c;
   c.source = std::string(source);
+  auto doc = infra::parseYaml(yaml, source);  // duplicate keys refused here
+  if (!doc) return doc.error();
   try {
-    YAML::Node doc;
-    try {
-      doc = YAML::Load(std::string(yaml));
-    } catch (const YAML::Exception& e) {
-      return core::makeError(c.source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
-    }
-    YamlSection root(std::optional<YAML::Node>(doc), "", c.source);
+    YamlSection root(std::optional<YAML::Node>(*doc), "", c.source);
     readRobot(root, c, ov);
     readNames(root, c);
     readDds(root, c);
@@ -324,30 +327,27 @@ core::Result<OnboardConfig> parseConfig(std::string_view yaml, std::string_view 
     readCan(root, c);
     root.finish();
   } catch (const ConfigError& e) {
-    return core::makeError(e.what());
+    return infra::printableError(core::makeError(e.what()));
   }
   // Backstop: the cores' own checks (cross-field rules).
-  if (auto v = c.control.validate(); !v) return core::makeError(c.source + ": " + v.error().message);
+  if (auto v = c.control.validate(); !v) {
+    return infra::printableError(core::makeError(c.source + ": " + v.error().message));
+  }
   return c;
 }
 
 core::Result<OnboardConfig> loadConfig(const std::string& path, const ConfigOverrides& ov) {
-  // A directory opens like a file and reads as nothing; a 0-byte file is a
-  // truncated or unwritten config (an empty *document* still means "all defaults").
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return core::makeError(path + ": is a directory, expected a YAML config file");
+  // Regular files only (a directory, FIFO or /dev/zero is refused, never
+  // read); a 0-byte file is a truncated or unwritten config (an empty
+  // *document* still means "all defaults").
+  auto text = infra::readRegularFile(path, infra::kMaxConfigBytes);
+  if (!text) return text.error();
+  if (text->empty()) {
+    return core::makeError(infra::printable(path) +
+                           ": the config file is empty (expected at least robot.name; "
+                           "write '{}' for all defaults)");
   }
-  std::ifstream in(path);
-  if (!in) return core::makeError(path + ": cannot read the config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return core::makeError(path + ": read error");
-  if (ss.str().empty()) {
-    return core::makeError(path + ": the config file is empty (expected at least robot.name; "
-                                  "write '{}' for all defaults)");
-  }
-  return parseConfig(ss.str(), path, ov);
+  return parseConfig(*text, path, ov);
 }
 
 std::string describe(const OnboardConfig& c) {

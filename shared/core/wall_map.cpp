@@ -1,21 +1,49 @@
 #include "shared/core/wall_map.hpp"
+#include "shared/core/wall_map_grid.hpp"
 
 #include <cmath>
 #include <sstream>
 
 namespace pecman::core {
 
+namespace {
+
+// The constructor's grid: widened bounds, clamped cell, nx, ny.
+struct GridShape {
+  Box bounds;
+  double cell;
+  int nx, ny;
+};
+
+GridShape gridShape(const Box& bounds, double cell_size) {
+  GridShape g{bounds, 1.0, 1, 1};
+  if (!(g.bounds.width() > 1e-3)) g.bounds.max.x() = g.bounds.min.x() + 1e-3;
+  if (!(g.bounds.height() > 1e-3)) g.bounds.max.y() = g.bounds.min.y() + 1e-3;
+  g.cell = (std::isfinite(cell_size) && cell_size > 0.0) ? cell_size : 1.0;
+  const double area = g.bounds.width() * g.bounds.height();
+  const double min_cell = std::sqrt(area / static_cast<double>(WallMap::kMaxCells));
+  g.cell = std::max(g.cell, min_cell);
+  const double inv_cell = 1.0 / g.cell;
+  g.nx = std::max(1, static_cast<int>(std::ceil(g.bounds.width() * inv_cell)));
+  g.ny = std::max(1, static_cast<int>(std::ceil(g.bounds.height() * inv_cell)));
+  return g;
+}
+
+}  // namespace
+
 WallMap::WallMap(const Box& bounds, double cell_size) : bounds_(bounds) {
-  if (!(bounds_.width() > 1e-3)) bounds_.max.x() = bounds_.min.x() + 1e-3;
-  if (!(bounds_.height() > 1e-3)) bounds_.max.y() = bounds_.min.y() + 1e-3;
-  cell_ = (std::isfinite(cell_size) && cell_size > 0.0) ? cell_size : 1.0;
-  const double area = bounds_.width() * bounds_.height();
-  const double min_cell = std::sqrt(area / static_cast<double>(kMaxCells));
-  cell_ = std::max(cell_, min_cell);
+  const GridShape g = gridShape(bounds, cell_size);
+  bounds_ = g.bounds;
+  cell_ = g.cell;
   inv_cell_ = 1.0 / cell_;
-  nx_ = std::max(1, static_cast<int>(std::ceil(bounds_.width() * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(bounds_.height() * inv_cell_)));
+  nx_ = g.nx;
+  ny_ = g.ny;
   cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+}
+
+std::size_t wallMapGridCells(const Box& bounds, double cell_size) {
+  const GridShape g = gridShape(bounds, cell_size);
+  return static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
 }
 
 int WallMap::cellX(double x) const {

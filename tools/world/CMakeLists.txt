@@ -8,7 +8,7 @@ pecman_add_library(world
   SOURCES yaml_reader.cpp world_config.cpp world_builder.cpp diff_drive.cpp occupancy_builder.cpp
           lidar.cpp world_sim.cpp
   DEPS pecman::sim pecman::mapping pecman::can pecman::core
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml yaml-cpp)
 
 # pecman::world_node: the process around it (DDS endpoints, CAN listeners,
 # the fixed-rate loop, the recorder).

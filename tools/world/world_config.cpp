@@ -3,16 +3,17 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
+#include "shared/infra/yaml_document.hpp"
 #include "tools/world/yaml_reader.hpp"
 
 namespace pecman::world {
 namespace {
 
-constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+constexpr std::size_t kMaxConfigBytes = infra::kMaxConfigBytes;
 constexpr double kBig = 1e6;  // [m] largest coordinate accepted
 
 std::string resolvePath(const std::string& p, const std::string& base_dir) {
@@ -179,12 +180,16 @@ const char* toString(DriveMode m) { return m == DriveMode::kCan ? "can" : "cmd_v
 core::Result<WorldConfig> parseWorldConfig(std::string_view yaml, std::string_view source,
                                            const std::string& base_dir) {
   const std::string src(source);
-  if (yaml.size() > kMaxConfigBytes) return core::makeError(src + ": larger than 1 MiB; is this a config file?");
+  auto parsed = infra::parseYaml(yaml, source, kMaxConfigBytes);  // duplicate keys refused here
+  if (!parsed) return parsed.error();
   WorldConfig c;
   c.source = src;
   try {
-    const YAML::Node doc = YAML::Load(std::string(yaml));
-    if (!doc.IsDefined() || doc.IsNull()) return core::makeError(src + ": empty config (expected world: and robots:)");
+    const YAML::Node& doc = *parsed;
+    if (!doc.IsDefined() || doc.IsNull()) {
+      return core::makeError(infra::printable(src) +
+                             ": empty config (expected world: and robots:)");
+    }
     YamlReader root(doc, "", src, 1);
     auto w = root.map("world");
     if (!w) root.fail("world", "missing (expected scenario+seed, walls or map)");
@@ -194,22 +199,22 @@ core::Result<WorldConfig> parseWorldConfig(std::string_view yaml, std::string_vi
     readDds(root, c, base_dir);
     root.finish();
   } catch (const ConfigError& e) {
-    return core::makeError(e.what());
+    return infra::printableError(core::makeError(e.what()));
   } catch (const YAML::Exception& e) {
-    return core::makeError(src + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
+    return infra::printableError(
+        core::makeError(src + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg));
   }
   return c;
 }
 
 core::Result<WorldConfig> loadWorldConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::makeError(path + ": cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Regular files only, at most 1 MiB: a FIFO or /dev/zero is refused, never read.
+  auto text = infra::readRegularFile(path, kMaxConfigBytes);
+  if (!text) return text.error();
   std::error_code ec;
   const auto abs = std::filesystem::absolute(path, ec);
   const std::string dir = ec ? std::string() : abs.parent_path().string();
-  return parseWorldConfig(ss.str(), path, dir);
+  return parseWorldConfig(*text, path, dir);
 }
 
 }  // namespace pecman::world

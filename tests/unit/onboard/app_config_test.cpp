@@ -147,7 +147,9 @@ TEST(AppConfig, DirectoryAndZeroByteFileAreRefused) {
   const std::string dir = ::testing::TempDir();
   auto d = loadConfig(dir);
   ASSERT_FALSE(d.ok());
-  EXPECT_EQ(d.error().message, dir + ": is a directory, expected a YAML config file");
+  EXPECT_NE(d.error().message.find(": cannot open: it is a directory, expected a regular file"),
+            std::string::npos)
+      << d.error().message;
   const std::string empty = ::testing::TempDir() + "app_config_test_empty.yaml";
   { std::ofstream(empty, std::ios::trunc); }
   auto e = loadConfig(empty);
@@ -161,7 +163,7 @@ TEST(AppConfig, DirectoryAndZeroByteFileAreRefused) {
 TEST(AppConfig, MissingFileIsNamed) {
   auto c = loadConfig("/nonexistent/onboard.yaml");
   ASSERT_FALSE(c.ok());
-  EXPECT_EQ(c.error().message, "/nonexistent/onboard.yaml: cannot read the config file");
+  EXPECT_EQ(c.error().message, "/nonexistent/onboard.yaml: cannot open: no such file");
 }
 
 TEST(AppConfig, DescribeMentionsRobotBusAndProfile) {
