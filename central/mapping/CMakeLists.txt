@@ -8,7 +8,7 @@ pecman_add_library(mapping
           wall_cells.cpp polyline.cpp grid_walls.cpp wall_diff.cpp wall_ingest.cpp
           map_walls.cpp
   DEPS pecman::core
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc yaml-cpp)
 
 # Synthetic grids for tests and benchmarks (test-only; no OpenCV).
 pecman_add_library(mapping_testing

@@ -3,6 +3,7 @@
 #include <climits>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <utility>
 
 namespace pecman::mapping {
 namespace {
@@ -22,11 +23,40 @@ bool isPng(std::span<const std::uint8_t> b) {
   return true;
 }
 
-std::string firstBytes(std::span<const std::uint8_t> b) {
-  std::ostringstream os;
-  os << std::hex;
-  for (std::size_t i = 0; i < b.size() && i < 4; ++i) os << (i ? " " : "") << int{b[i]};
-  return b.empty() ? std::string("an empty file") : "first bytes " + os.str();
+// The width and height of a PNG from its IHDR chunk, within the limits.
+core::Result<std::pair<std::uint32_t, std::uint32_t>> pngSize(std::span<const std::uint8_t> bytes,
+                                                              const std::string& src,
+                                                              const ImageLimits& limits) {
+  if (!isPng(bytes)) return core::makeError(src + ": not a PNG image (bad signature)");
+  // The first chunk must be IHDR: length(4) "IHDR" width(4) height(4) ...
+  if (bytes.size() < 33 || be32(bytes.data() + 8) != 13 || bytes[12] != 'I' || bytes[13] != 'H' ||
+      bytes[14] != 'D' || bytes[15] != 'R') {
+    return core::makeError(src + ": PNG truncated or corrupt: expected the IHDR chunk first");
+  }
+  const std::uint32_t w = be32(bytes.data() + 16);
+  const std::uint32_t h = be32(bytes.data() + 20);
+  if (w == 0 || h == 0) return core::makeError(src + ": PNG header: width and height must be > 0");
+  if (w > limits.max_side || h > limits.max_side || std::uint64_t{w} * h > limits.max_pixels) {
+    std::ostringstream os;
+    os << src << ": PNG header: image of " << w << " x " << h
+       << " pixels exceeds the limit (sides <= " << limits.max_side
+       << ", pixels <= " << limits.max_pixels << ")";
+    return core::makeError(os.str());
+  }
+  return std::pair{w, h};
+}
+
+bool isPnm(std::span<const std::uint8_t> b) {
+  return b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7';
+}
+
+// The content of a file that is not an image is not shown (it may be any
+// readable file: the YAML's `image` names it).
+core::Error unrecognised(std::string_view source, std::span<const std::uint8_t> bytes) {
+  return core::makeError(std::string(source) +
+                         ": unrecognised image format (expected PGM/PPM with magic P2, P3, P5, "
+                         "P6, or PNG), " +
+                         (bytes.empty() ? "got an empty file" : "the file starts with neither"));
 }
 
 // Copies an 8- or 16-bit OpenCV image into MapImage samples.
@@ -46,22 +76,9 @@ void copySamples(const cv::Mat& m, MapImage& img) {
 core::Result<MapImage> decodePng(std::span<const std::uint8_t> bytes, std::string_view source,
                                  const ImageLimits& limits) {
   const std::string src(source);
-  if (!isPng(bytes)) return core::makeError(src + ": not a PNG image (bad signature)");
-  // The first chunk must be IHDR: length(4) "IHDR" width(4) height(4) ...
-  if (bytes.size() < 33 || be32(bytes.data() + 8) != 13 || bytes[12] != 'I' || bytes[13] != 'H' ||
-      bytes[14] != 'D' || bytes[15] != 'R') {
-    return core::makeError(src + ": PNG truncated or corrupt: expected the IHDR chunk first");
-  }
-  const std::uint32_t w = be32(bytes.data() + 16);
-  const std::uint32_t h = be32(bytes.data() + 20);
-  if (w == 0 || h == 0) return core::makeError(src + ": PNG header: width and height must be > 0");
-  if (w > limits.max_side || h > limits.max_side || std::uint64_t{w} * h > limits.max_pixels) {
-    std::ostringstream os;
-    os << src << ": PNG header: image of " << w << " x " << h
-       << " pixels exceeds the limit (sides <= " << limits.max_side
-       << ", pixels <= " << limits.max_pixels << ")";
-    return core::makeError(os.str());
-  }
+  auto size = pngSize(bytes, src, limits);
+  if (!size) return size.error();
+  const auto [w, h] = *size;
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
     return core::makeError(src + ": PNG file larger than 2 GiB");
   }
@@ -95,13 +112,19 @@ core::Result<MapImage> decodePng(std::span<const std::uint8_t> bytes, std::strin
 core::Result<MapImage> decodeMapImage(std::span<const std::uint8_t> bytes, std::string_view source,
                                       const ImageLimits& limits) {
   if (isPng(bytes)) return decodePng(bytes, source, limits);
-  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '7') {
-    return decodePnm(bytes, source, limits);
+  if (isPnm(bytes)) return decodePnm(bytes, source, limits);
+  return unrecognised(source, bytes);
+}
+
+core::Result<void> checkMapImageHeader(std::span<const std::uint8_t> head, std::string_view source,
+                                       const ImageLimits& limits) {
+  if (isPng(head)) {
+    auto size = pngSize(head, std::string(source), limits);
+    if (!size) return size.error();
+    return {};
   }
-  return core::makeError(std::string(source) +
-                         ": unrecognised image format (expected PGM/PPM with magic P2, P3, P5, "
-                         "P6, or PNG), got " +
-                         firstBytes(bytes));
+  if (isPnm(head)) return checkPnmHeader(head, source, limits);
+  return unrecognised(source, head);
 }
 
 }  // namespace pecman::mapping

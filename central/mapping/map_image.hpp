@@ -47,6 +47,16 @@ struct MapImage {
 core::Result<MapImage> decodeMapImage(std::span<const std::uint8_t> bytes, std::string_view source,
                                       const ImageLimits& limits = {});
 
+/// The header only (format, width, height, maxval, limits) of an image whose
+/// first bytes are `head`: the loader checks it before reading a large file
+/// whole. An error for exactly the cases decodeMapImage refuses by header;
+/// a header longer than `head` is reported as truncated.
+core::Result<void> checkMapImageHeader(std::span<const std::uint8_t> head, std::string_view source,
+                                       const ImageLimits& limits = {});
+/// checkMapImageHeader for Netpbm only.
+core::Result<void> checkPnmHeader(std::span<const std::uint8_t> head, std::string_view source,
+                                  const ImageLimits& limits = {});
+
 /// Netpbm only (P2, P3, P5, P6).
 core::Result<MapImage> decodePnm(std::span<const std::uint8_t> bytes, std::string_view source,
                                  const ImageLimits& limits = {});

@@ -1,11 +1,11 @@
 #include "central/mapping/map_loader.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
 
 namespace pecman::mapping {
 namespace {
@@ -111,32 +111,45 @@ core::Result<core::OccupancyGrid> gridFromImageBytes(std::span<const std::uint8_
 
 core::Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path,
                                                       std::uint64_t max_bytes) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return core::makeError(path + ": cannot open: no such file");
-  if (!fs::is_regular_file(status)) return core::makeError(path + ": cannot open: not a file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) return core::makeError(path + ": cannot read its size: " + ec.message());
-  if (size > max_bytes) {
-    return core::makeError(path + ": file of " + std::to_string(size) +
-                           " bytes is larger than the limit of " + std::to_string(max_bytes));
+  auto text = infra::readRegularFile(path, static_cast<std::size_t>(max_bytes));
+  if (!text) return text.error();
+  return std::vector<std::uint8_t>(text->begin(), text->end());
+}
+
+namespace {
+
+// The image file's bytes; its header is checked on the first kImageHeadBytes
+// before a larger file is read whole (a 400 MB file with a bad header is
+// refused after reading 64 KiB). File errors are given as the YAML's `image`
+// key's; header errors as decodeMapImage gives them (naming the image).
+constexpr std::size_t kImageHeadBytes = 64 * 1024;
+
+core::Result<std::vector<std::uint8_t>> readImageFile(const LoadedMap& m,
+                                                      const ImageLimits& limits) {
+  const auto keyed = [&](const core::Error& e) {
+    return infra::printableError(core::makeError(
+        m.yaml_path + ":" + std::to_string(m.yaml.image_line) + ": key 'image': " + e.message));
+  };
+  auto head = infra::readRegularFilePrefix(m.image_path, kImageHeadBytes);
+  if (!head) return keyed(head.error());
+  if (head->bytes.size() == head->file_size) {
+    return std::vector<std::uint8_t>(head->bytes.begin(), head->bytes.end());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::makeError(path + ": cannot open: " + std::strerror(errno));
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (static_cast<std::uint64_t>(in.gcount()) != size) {
-    return core::makeError(path + ": read error (file changed while reading?)");
+  const auto* p = reinterpret_cast<const std::uint8_t*>(head->bytes.data());
+  if (auto ok = checkMapImageHeader({p, head->bytes.size()}, m.image_path, limits); !ok) {
+    return infra::printableError(ok.error());
   }
+  auto bytes = readFileBytes(m.image_path, kMaxImageFileBytes);
+  if (!bytes) return keyed(bytes.error());
   return bytes;
 }
 
+}  // namespace
+
 core::Result<LoadedMap> loadMap(const std::string& yaml_path, const ImageLimits& limits) {
-  auto text = readFileBytes(yaml_path, kMaxMapYamlBytes);
+  auto text = infra::readRegularFile(yaml_path, kMaxMapYamlBytes);
   if (!text) return text.error();
-  const std::string_view view(reinterpret_cast<const char*>(text->data()), text->size());
-  auto yaml = parseMapYaml(view, yaml_path);
+  auto yaml = parseMapYaml(*text, yaml_path);
   if (!yaml) return yaml.error();
   LoadedMap out;
   out.yaml = std::move(*yaml);
@@ -145,13 +158,10 @@ core::Result<LoadedMap> loadMap(const std::string& yaml_path, const ImageLimits&
   out.image_path = image.is_absolute()
                        ? image.string()
                        : (std::filesystem::path(yaml_path).parent_path() / image).string();
-  auto bytes = readFileBytes(out.image_path, kMaxImageFileBytes);
-  if (!bytes) {
-    return core::makeError(yaml_path + ":" + std::to_string(out.yaml.image_line) +
-                           ": key 'image': " + bytes.error().message);
-  }
+  auto bytes = readImageFile(out, limits);
+  if (!bytes) return bytes.error();
   auto grid = gridFromImageBytes(*bytes, out.yaml, out.image_path, limits);
-  if (!grid) return grid.error();
+  if (!grid) return infra::printableError(grid.error());
   out.grid = std::move(*grid);
   return out;
 }

@@ -58,7 +58,8 @@ struct LoadedMap {
 /// resolved against the YAML file's folder.
 core::Result<LoadedMap> loadMap(const std::string& yaml_path, const ImageLimits& limits = {});
 
-/// Reads a whole file (at most max_bytes). Errors name the path and the cause.
+/// Reads a whole regular file (at most max_bytes; infra::readRegularFile:
+/// FIFOs and devices are refused). Errors name the path and the cause.
 core::Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path,
                                                       std::uint64_t max_bytes);
 

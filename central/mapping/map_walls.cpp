@@ -3,9 +3,12 @@
 namespace pecman::mapping {
 
 core::Result<core::WallMap> loadMapAsWalls(const std::string& yaml_path,
-                                           const ExtractParams& params, double cell_size) {
+                                           const ExtractParams& params, double cell_size,
+                                           std::vector<std::string>* warnings) {
   auto map = loadMap(yaml_path);
   if (!map) return map.error();
+  if (warnings)
+    warnings->insert(warnings->end(), map->yaml.warnings.begin(), map->yaml.warnings.end());
   auto walls = extractWalls(map->grid, params);
   if (!walls) return core::makeError(yaml_path + ": " + walls.error().message);
   auto wall_map = toWallMap(*walls, cell_size);

@@ -2,64 +2,54 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <vector>
+
+#include "shared/infra/text.hpp"
+#include "shared/infra/yaml_document.hpp"
 
 namespace pecman::mapping {
 namespace {
-
-// yaml-cpp parses recursively; these bounds keep the recursion shallow for
-// any input (a map YAML needs depth 2).
-constexpr int kMaxFlowDepth = 16;
-constexpr std::size_t kMaxIndent = 128;
-constexpr int kMaxLineIndicators = 16;
 
 core::Error fail(std::string_view source, int line, const std::string& what) {
   std::ostringstream os;
   os << source;
   if (line > 0) os << ":" << line;
   os << ": " << what;
-  return core::Error{os.str()};
+  return infra::printableError(core::Error{os.str()});
 }
 
-// Rejects inputs that could make the recursive parser go deep or that are not
-// text at all. Returns the error message, or nothing.
-std::optional<core::Error> guardText(std::string_view text, std::string_view source) {
-  if (text.size() > kMaxMapYamlBytes) {
-    return fail(source, 0,
-                "expected a map YAML of at most 65536 bytes, got " + std::to_string(text.size()) +
-                    " bytes");
-  }
-  int line = 1;
-  int flow = 0;
-  std::size_t col = 0;
-  int indicators = 0;
-  bool leading = true;
-  for (const char c : text) {
-    if (c == '\0') return fail(source, line, "unexpected NUL byte (is this a binary file?)");
-    if (c == '\n') {
-      ++line;
-      col = 0;
-      indicators = 0;
-      leading = true;
-      continue;
-    }
-    if (c == '[' || c == '{') ++flow;
-    if ((c == ']' || c == '}') && flow > 0) --flow;
-    if (flow > kMaxFlowDepth) return fail(source, line, "nesting of [ ] / { } deeper than 16");
-    if (leading && (c == ' ' || c == '\t')) {
-      if (++col > kMaxIndent) return fail(source, line, "indentation deeper than 128 columns");
-    } else if (leading && (c == '-' || c == '?')) {
-      if (++indicators > kMaxLineIndicators) {
-        return fail(source, line, "more than 16 nested '-' / '?' indicators on one line");
-      }
-    } else {
-      leading = false;
+constexpr const char* kKnownKeys[] = {"image",           "resolution",  "origin", "negate",
+                                      "occupied_thresh", "free_thresh", "mode"};
+
+// Levenshtein distance, for "did you mean" on unknown keys (keys are short).
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
     }
   }
-  return std::nullopt;
+  return row[b.size()];
+}
+
+// The known key `key` is probably a typo of (distance <= 2), or nullptr.
+const char* nearKnownKey(std::string_view key) {
+  if (key.size() > 64) return nullptr;
+  for (const char* k : kKnownKeys) {
+    if (editDistance(key, k) <= 2) return k;
+  }
+  return nullptr;
 }
 
 // Line of a node (1-based); null values have no useful mark: the fallback
@@ -96,17 +86,15 @@ class Reader {
                   "expected a mapping of map_server keys (image, resolution, origin, ...), got " +
                       shown(doc));
     }
-    std::map<std::string, int> seen;  // key -> line of first occurrence
+    std::map<std::string, int> seen;  // key -> line (infra::parseYaml refused duplicates)
     for (auto it = doc.begin(); it != doc.end(); ++it) {
-      if (!it->first.IsScalar()) continue;  // unknown (non-scalar) keys are ignored
-      const std::string key = it->first.Scalar();
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
       const int line = lineOf(it->first, 1);
-      if (!isKnown(key)) continue;
-      if (auto [pos, fresh] = seen.emplace(key, line); !fresh) {
-        return fail(
-            source_, line,
-            "key '" + key + "' given twice (first on line " + std::to_string(pos->second) + ")");
+      if (!isKnown(key)) {
+        if (auto bad = unknownKey(key, line)) return *bad;
+        continue;
       }
+      seen.emplace(key, line);
       if (auto bad = readKey(key, it->second, line)) return *bad;
     }
     for (const char* required : {"image", "resolution", "origin"}) {
@@ -123,8 +111,22 @@ class Reader {
 
  private:
   static bool isKnown(const std::string& key) {
-    return key == "image" || key == "resolution" || key == "origin" || key == "negate" ||
-           key == "occupied_thresh" || key == "free_thresh" || key == "mode";
+    for (const char* k : kKnownKeys) {
+      if (key == k) return true;
+    }
+    return false;
+  }
+
+  // A typo of a known key is an error (its default would be used silently);
+  // any other key is kept as a warning (other tools add their own keys).
+  std::optional<core::Error> unknownKey(const std::string& key, int line) {
+    if (const char* near = nearKnownKey(key)) {
+      return fail(
+          source_, line,
+          "unknown key '" + key + "' (did you mean '" + near + "'? its default would be used)");
+    }
+    out_.warnings.push_back(fail(source_, line, "unknown key '" + key + "' ignored").message);
+    return std::nullopt;
   }
 
   core::Error missing(const std::string& key) const {
@@ -255,14 +257,12 @@ const char* modeName(MapMode mode) {
 }
 
 core::Result<MapYaml> parseMapYaml(std::string_view text, std::string_view source) {
-  if (auto bad = guardText(text, source)) return *bad;
+  auto doc = infra::parseYaml(text, source, kMaxMapYamlBytes);  // duplicates refused here
+  if (!doc) return doc.error();
   try {
-    const YAML::Node doc = YAML::Load(std::string(text));
-    return Reader(source).read(doc);
+    return Reader(source).read(*doc);
   } catch (const YAML::Exception& e) {
     return fail(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
-  } catch (const std::exception& e) {
-    return fail(source, 0, std::string("invalid YAML: ") + e.what());
   }
 }
 

@@ -9,17 +9,21 @@
 //   free_thresh: 0.196          optional (default 0.196); in [0, 1], < occupied_thresh
 //   mode: trinary               optional (default trinary); trinary | scale | raw
 //
-// Unknown keys are ignored (ROS 2 adds `mode`, other tools add their own). The
-// map_server semantics of these values are implemented in map_loader.hpp.
+// Unknown keys are kept as warnings (MapYaml::warnings; other tools add their
+// own keys), except a near-typo of a known key (edit distance <= 2, e.g.
+// `occupied_tresh`), which is an error: its default would silently change
+// the map. A key given twice, at any depth, is an error (infra::parseYaml).
+// The map_server semantics of these values are implemented in map_loader.hpp.
 //
 // parseMapYaml is pure and total: any text (including binary garbage) gives a
 // value or an Error whose message starts with "<source>:<line>:" and names the
-// key and what was expected. It never throws and never crashes; it is a fuzz
-// entry point.
+// key and what was expected (control bytes escaped). It never throws and
+// never crashes; it is a fuzz entry point.
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
@@ -45,6 +49,9 @@ struct MapYaml {
   double occupied_thresh = 0.65;  ///< occ > this: occupied (100)
   double free_thresh = 0.196;     ///< occ < this: free (0)
   MapMode mode = MapMode::kTrinary;
+  /// "<source>:<line>: unknown key 'x' ignored", one per unknown key: the
+  /// caller shows them (pecman-map2walls, pecman-world, pecman-sim).
+  std::vector<std::string> warnings;
 };
 
 /// Parses map YAML text; `source` names the input in error messages.

@@ -67,8 +67,18 @@ class PnmReader {
   }
 
   core::Result<MapImage> run(const ImageLimits& limits) {
+    auto head = header(limits);
+    if (!head) return head.error();
     const char kind = static_cast<char>(b_[1]);
     const bool plain = kind == '2' || kind == '3';
+    const std::size_t count = std::size_t{head->width} * head->height * head->channels;
+    if (plain) return readPlain(std::move(*head), count);
+    return readRaw(std::move(*head), count);
+  }
+
+  // Magic, width, height, maxval and the limits; no samples.
+  core::Result<MapImage> header(const ImageLimits& limits) {
+    const char kind = static_cast<char>(b_[1]);
     MapImage img;
     img.channels = (kind == '3' || kind == '6') ? 3u : 1u;
     pos_ = 2;
@@ -83,9 +93,7 @@ class PnmReader {
       return fail("header: expected maxval (an integer in 1..65535), got " + got);
     }
     if (auto bad = checkLimits(img, limits)) return *bad;
-    const std::size_t count = std::size_t{img.width} * img.height * img.channels;
-    if (plain) return readPlain(std::move(img), count);
-    return readRaw(std::move(img), count);
+    return img;
   }
 
   std::optional<core::Error> checkLimits(const MapImage& img, const ImageLimits& limits) const {
@@ -164,8 +172,10 @@ class PnmReader {
 
 }  // namespace
 
-core::Result<MapImage> decodePnm(std::span<const std::uint8_t> bytes, std::string_view source,
-                                 const ImageLimits& limits) {
+namespace {
+
+std::optional<core::Error> checkMagic(std::span<const std::uint8_t> bytes,
+                                      std::string_view source) {
   if (bytes.size() < 2 || bytes[0] != 'P') {
     return core::makeError(std::string(source) +
                            ": not a Netpbm image (expected the magic 'P2', 'P3', 'P5' or 'P6')");
@@ -181,7 +191,23 @@ core::Result<MapImage> decodePnm(std::span<const std::uint8_t> bytes, std::strin
                            ": unsupported Netpbm variant; expected the magic 'P2', 'P3', 'P5' "
                            "or 'P6'");
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+core::Result<MapImage> decodePnm(std::span<const std::uint8_t> bytes, std::string_view source,
+                                 const ImageLimits& limits) {
+  if (auto bad = checkMagic(bytes, source)) return *bad;
   return PnmReader(bytes, source).run(limits);
+}
+
+core::Result<void> checkPnmHeader(std::span<const std::uint8_t> bytes, std::string_view source,
+                                  const ImageLimits& limits) {
+  if (auto bad = checkMagic(bytes, source)) return *bad;
+  auto head = PnmReader(bytes, source).header(limits);
+  if (!head) return head.error();
+  return {};
 }
 
 }  // namespace pecman::mapping

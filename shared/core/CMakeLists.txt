@@ -1,3 +1,3 @@
 pecman_add_library(core
   SOURCES geometry.cpp wall_map.cpp walls_io.cpp
-  DEPS Eigen3::Eigen)
+  DEPS pecman::infra Eigen3::Eigen)

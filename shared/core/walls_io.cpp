@@ -7,8 +7,14 @@
 #include <sstream>
 #include <vector>
 
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
+
 namespace pecman::core {
 namespace {
+
+// Largest accepted walls file [bytes] (~1.5 million walls).
+constexpr std::size_t kMaxWallsFileBytes = std::size_t{64} << 20;
 
 std::vector<std::string_view> splitFields(std::string_view line) {
   std::vector<std::string_view> out;
@@ -131,16 +137,18 @@ class Parser {
 }  // namespace
 
 Result<WallMap> parseWalls(std::string_view text, std::string_view source, double cell_size) {
-  return Parser(source, cell_size).run(text);
+  // A UTF-8 byte order mark (editors on Windows write one) is not a field.
+  auto map = Parser(source, cell_size).run(infra::stripBom(text));
+  if (!map) return infra::printableError(map.error());
+  return map;
 }
 
 Result<WallMap> loadWallsFile(const std::string& path, double cell_size) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path + ": cannot open walls file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) return makeError(path + ": read error");
-  return parseWalls(buf.str(), path, cell_size);
+  // Regular files only, at most kMaxWallsFileBytes: a FIFO or /dev/zero is
+  // refused, never read.
+  auto text = infra::readRegularFile(path, kMaxWallsFileBytes);
+  if (!text) return text.error();
+  return parseWalls(*text, path, cell_size);
 }
 
 std::string formatWalls(const WallMap& map) {

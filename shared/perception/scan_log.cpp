@@ -4,8 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+
+#include "shared/infra/file_input.hpp"
 
 namespace pecman::perception {
 namespace {
@@ -102,11 +102,9 @@ core::Result<ScanLog> parseScanLog(std::string_view text, std::string_view sourc
 }
 
 core::Result<ScanLog> loadScanLog(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return core::makeError(path + ": cannot open scan log");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScanLog(ss.str(), path);
+  auto text = infra::readRegularFile(path, kMaxScanLogBytes);
+  if (!text) return text.error();
+  return parseScanLog(*text, path);
 }
 
 std::string formatScanLog(const ScanLog& log, int decimals, std::string_view header_comment) {

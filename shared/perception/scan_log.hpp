@@ -10,6 +10,7 @@
 // Units: s, m, rad. Parse errors name "<source>:<line>" and what was expected.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -39,6 +40,9 @@ struct ScanLog {
 };
 
 core::Result<ScanLog> parseScanLog(std::string_view text, std::string_view source);
+/// Largest accepted scan log file [bytes].
+inline constexpr std::size_t kMaxScanLogBytes = std::size_t{256} << 20;
+/// Reads a regular file (infra::readRegularFile: no FIFO or device) and parses it.
 core::Result<ScanLog> loadScanLog(const std::string& path);
 /// Writes a log (ranges with `decimals` digits). All scans must share the
 /// first scan's beam layout.

@@ -17,16 +17,17 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
-#include <sstream>
-
 #include "onboard/drivers/can/can_bus.hpp"
+#include "shared/infra/file_input.hpp"
+#include "shared/infra/text.hpp"
 #include "tools/motor-sim/motor_sim.hpp"
 #include "tools/sim/cli_args.hpp"
 
 namespace {
 
 using namespace pecman;
+
+constexpr std::size_t kMaxScheduleBytes = std::size_t{1} << 20;
 
 constexpr const char* kUsage = R"(usage: pecman-motor-sim --bus SPEC [options]
   --bus SPEC               socketcan:IFACE or unix:DIR (required)
@@ -98,12 +99,11 @@ Options parse(int argc, char** argv) {
   if (const auto t = a.number("--silent-at")) s.schedule.push_back({*t, motorsim::EventKind::kSilent, {}});
   if (const auto t = a.number("--resume-at")) s.schedule.push_back({*t, motorsim::EventKind::kResume, {}});
   if (const auto file = a.text("--schedule")) {
-    std::ifstream in(*file);
-    if (!in) throw tools::CliError("--schedule " + *file + ": cannot read the file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const auto events = motorsim::parseSchedule(ss.str(), *file);
-    if (!events) throw tools::CliError(events.error().message);
+    // Regular files only, at most 1 MiB: a FIFO or /dev/zero is refused, never read.
+    const auto text = infra::readRegularFile(*file, kMaxScheduleBytes);
+    if (!text) throw tools::CliError("--schedule " + text.error().message);
+    const auto events = motorsim::parseSchedule(*text, *file);
+    if (!events) throw tools::CliError(infra::printable(events.error().message));
     s.schedule.insert(s.schedule.end(), events->begin(), events->end());
   }
   o.duration = a.number("--duration", 0.0);

@@ -6,6 +6,7 @@
 #include "tools/sim/corridor/king_layer.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace pecman::tools {
@@ -91,6 +92,8 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   } else {
     auto loaded = mapping::loadMap(w.map_yaml);
     if (!loaded) throw CliError(loaded.error().message);
+    for (const std::string& warn : loaded->yaml.warnings)
+      std::fprintf(stderr, "warning: %s\n", warn.c_str());
     mapping::ExtractParams ep;
     ep.unknown_is_wall = w.unknown_is_wall;
     auto extracted = mapping::extractWalls(loaded->grid, ep);

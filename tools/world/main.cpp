@@ -70,6 +70,8 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "pecman-world: %s\n", built.error().message.c_str());
     return 2;
   }
+  for (const std::string& w : built->warnings)
+    std::fprintf(stderr, "pecman-world: warning: %s\n", w.c_str());
   printRobots(*config, *built);
   if (check) return 0;
   return world::runWorld(*config, std::move(built).value(), o);

@@ -43,7 +43,7 @@ core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls,
   return s;
 }
 
-core::Result<core::WallMap> loadWalls(const WorldConfig& c) {
+core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::string>& warnings) {
   if (!c.world.walls_file.empty()) {
     auto m = core::loadWallsFile(c.world.walls_file);
     if (!m) return core::makeError(c.source + ": world.walls: " + m.error().message);
@@ -51,7 +51,7 @@ core::Result<core::WallMap> loadWalls(const WorldConfig& c) {
   }
   mapping::ExtractParams ep;
   ep.unknown_is_wall = c.world.unknown_is_wall;
-  auto m = mapping::loadMapAsWalls(c.world.map_yaml, ep);
+  auto m = mapping::loadMapAsWalls(c.world.map_yaml, ep, 1.0, &warnings);
   if (!m) return core::makeError(c.source + ": world.map: " + m.error().message);
   return m;
 }
@@ -84,14 +84,16 @@ core::Result<BuiltWorld> buildWorld(const WorldConfig& c) {
   if (c.robots.empty()) return core::makeError(c.source + ": robots: expected at least one robot");
   const bool need_auto = std::any_of(c.robots.begin(), c.robots.end(), [](const auto& r) { return !r.start; });
   core::WallMap walls{core::Box{}};
+  std::vector<std::string> warnings;
   if (c.world.scenario.empty()) {
-    auto m = loadWalls(c);
+    auto m = loadWalls(c, warnings);
     if (!m) return m.error();
     walls = std::move(m).value();
   }
   auto s = automatic(c, std::move(walls), need_auto);
   if (!s) return s.error();
   BuiltWorld w;
+  w.warnings = std::move(warnings);
   w.name = s->name;
   w.walls = std::move(s->walls);
   for (std::size_t i = 0; i < c.robots.size(); ++i) {

@@ -26,6 +26,7 @@ struct BuiltWorld {
   core::WallMap walls{core::Box{}};
   std::vector<core::Pose2> starts;           ///< per robot, world frame
   std::vector<std::optional<core::Vec2>> goals;
+  std::vector<std::string> warnings;  ///< e.g. unknown keys of world.map's YAML
 };
 
 core::Result<BuiltWorld> buildWorld(const WorldConfig& config);

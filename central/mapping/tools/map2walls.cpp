@@ -125,6 +125,7 @@ int map2wallsMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     err << "pecman-map2walls: " << map.error().message << "\n";
     return 2;
   }
+  for (const std::string& w : map->yaml.warnings) err << "pecman-map2walls: warning: " << w << "\n";
   auto walls = extractWalls(map->grid, o.extract);
   if (!walls) {
     err << "pecman-map2walls: " << o.map << ": " << walls.error().message << "\n";

@@ -1,4 +1,5 @@
 #include "shared/core/walls_io.hpp"
+#include "tests/unit/support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -98,7 +99,33 @@ TEST(WallsIo, FilesLoadSaveAndMissingFile) {
   std::remove(path.c_str());
   auto missing = loadWallsFile("/nonexistent/dir/x.walls");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().message, "/nonexistent/dir/x.walls: cannot open walls file");
+  EXPECT_EQ(missing.error().message, "/nonexistent/dir/x.walls: cannot open: no such file");
+}
+
+// Issue 14: `--walls /dev/zero` ran until killed (RSS 1.8 GB); a FIFO blocked forever.
+TEST(WallsIo, DevicesAndFifosAreRefusedWithoutReading) {
+  test_support::expectDevicesAndFifosRefused([](const std::string& p) { return loadWallsFile(p); });
+}
+
+// The YAML loaders accept a UTF-8 BOM; the walls format now does too.
+TEST(WallsIo, Utf8BomIsSkipped) {
+  auto r = parseWalls(
+      "\xEF\xBB\xBF"
+      "bounds 8 8\n1 1 7 7\n",
+      "m");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->size(), 1u);
+  // Only at the very start: elsewhere it is not a number.
+  EXPECT_FALSE(parseWalls("bounds 8 8\n\xEF\xBB\xBF"
+                          "1 1 7 7\n",
+                          "m")
+                   .ok());
+}
+
+TEST(WallsIo, ControlBytesInErrorsAreEscaped) {
+  auto r = parseWalls("bounds 8 8\n1 1 7 \x1b[2J\n", "m");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "m:2: expected a finite number, got '\\x1b[2J'");
 }
 
 }  // namespace

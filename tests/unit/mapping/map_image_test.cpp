@@ -95,7 +95,7 @@ TEST(MapImage, FormatErrors) {
             "P6, or PNG), got an empty file");
   EXPECT_EQ(errorOf(bytes("GIF89a")),
             "img: unrecognised image format (expected PGM/PPM with magic "
-            "P2, P3, P5, P6, or PNG), got first bytes 47 49 46 38");
+            "P2, P3, P5, P6, or PNG), the file starts with neither");
   EXPECT_EQ(errorOf(bytes("P4\n1 1\n\x01")),
             "img: PBM bitmaps (P1/P4) are not supported; expected "
             "PGM (P2/P5), PPM (P3/P6) or PNG");

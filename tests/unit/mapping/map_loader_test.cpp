@@ -170,7 +170,9 @@ TEST(MapLoader, FileErrorsNameTheFiles) {
   test::writeFile(dir.file("d.yaml"), std::string("image: .\nresolution: 1\norigin: [0, 0, 0]\n"));
   auto folder = loadMap(dir.file("d.yaml"));
   ASSERT_FALSE(folder.ok());
-  EXPECT_NE(folder.error().message.find("cannot open: not a file"), std::string::npos);
+  EXPECT_NE(folder.error().message.find("cannot open: it is a directory, expected a regular file"),
+            std::string::npos)
+      << folder.error().message;
 
   test::writeFile(dir.file("junk.pgm"), std::string("not an image"));
   test::writeFile(dir.file("j.yaml"),
@@ -185,6 +187,56 @@ TEST(MapLoader, FileErrorsNameTheFiles) {
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().message,
             dir.file("bad.yaml") + ":2: key 'resolution': expected a finite number, got 'fine'");
+}
+
+// Issue 14: devices and FIFOs named by a map YAML (or as the YAML) are
+// refused without reading (/dev/zero grew the process to 1.8 GB).
+TEST(MapLoader, DevicesAndFifosAreRefused) {
+  test_support::expectDevicesAndFifosRefused([](const std::string& p) { return loadMap(p); });
+  test::TempDir dir;
+  test::writeFile(dir.file("z.yaml"),
+                  std::string("image: /dev/zero\nresolution: 1\norigin: [0, 0, 0]\n"));
+  auto img = loadMap(dir.file("z.yaml"));
+  ASSERT_FALSE(img.ok());
+  EXPECT_EQ(img.error().message, dir.file("z.yaml") +
+                                     ":1: key 'image': /dev/zero: cannot open: it is a character "
+                                     "device, expected a regular file");
+  dir.fifo("p.pgm");
+  test::writeFile(dir.file("p.yaml"),
+                  std::string("image: p.pgm\nresolution: 1\norigin: [0, 0, 0]\n"));
+  auto fifo = loadMap(dir.file("p.yaml"));  // returns: a blocking open would wait forever
+  ASSERT_FALSE(fifo.ok());
+  EXPECT_NE(fifo.error().message.find("it is a FIFO (named pipe), expected a regular file"),
+            std::string::npos)
+      << fifo.error().message;
+}
+
+// A large file whose header is bad is refused on its first bytes, and the
+// message shows none of its content (any readable file can be named).
+TEST(MapLoader, LargeImageWithABadHeaderIsRefusedOnItsHeader) {
+  test::TempDir dir;
+  std::string secret = "root:$6$secret-hash:19000:0:99999:7:::\n";
+  while (secret.size() < 200000) secret += secret;
+  test::writeFile(dir.file("shadow"), secret);
+  test::writeFile(dir.file("s.yaml"),
+                  std::string("image: shadow\nresolution: 1\norigin: [0, 0, 0]\n"));
+  auto s = loadMap(dir.file("s.yaml"));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message, dir.file("shadow") +
+                                   ": unrecognised image format (expected PGM/PPM with magic P2, "
+                                   "P3, P5, P6, or PNG), the file starts with neither");
+  // A header claiming more pixels than the limits, on a large body.
+  test::writeFile(dir.file("huge.pgm"), "P5 40000 40000 255\n" + std::string(200000, 'x'));
+  test::writeFile(dir.file("h.yaml"),
+                  std::string("image: huge.pgm\nresolution: 1\norigin: [0, 0, 0]\n"));
+  auto h = loadMap(dir.file("h.yaml"));
+  ASSERT_FALSE(h.ok());
+  EXPECT_NE(h.error().message.find("header: image of 40000 x 40000 pixels exceeds the limit"),
+            std::string::npos)
+      << h.error().message;
+  // checkMapImageHeader sees only the prefix: it must not call a good header bad.
+  const std::string good = "P5 4 4 255\n";
+  EXPECT_TRUE(checkMapImageHeader(test::bytes(good), "g").ok());
 }
 
 }  // namespace

@@ -41,6 +41,34 @@ TEST(MapYaml, DefaultsAndUnknownKeys) {
   EXPECT_DOUBLE_EQ(r->free_thresh, 0.196);
   EXPECT_EQ(r->mode, MapMode::kTrinary);
   EXPECT_EQ(r->image_line, 3);
+  ASSERT_EQ(r->warnings.size(), 2u);
+  EXPECT_EQ(r->warnings[0], "m:2: unknown key 'foo' ignored");
+  EXPECT_EQ(r->warnings[1], "m:6: unknown key 'bar' ignored");
+}
+
+// Issue 14: `occupied_tresh` fell back to the default silently (the Intel
+// map lost 2,428 -> 1,409 walls). A near-typo of a known key is an error.
+TEST(MapYaml, TypoOfAKnownKeyIsAnError) {
+  const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
+  EXPECT_EQ(errorOf(base + "occupied_tresh: 0.9\n"),
+            "m.yaml:4: unknown key 'occupied_tresh' (did you mean 'occupied_thresh'? its default "
+            "would be used)");
+  EXPECT_EQ(errorOf(base + "fre_thresh: 0.1\n"),
+            "m.yaml:4: unknown key 'fre_thresh' (did you mean 'free_thresh'? its default would be "
+            "used)");
+  EXPECT_EQ(errorOf(base + "negative: 1\n"),
+            "m.yaml:4: unknown key 'negative' (did you mean 'negate'? its default would be used)");
+}
+
+TEST(MapYaml, DuplicateKeysAnywhereAreErrors) {
+  const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
+  EXPECT_EQ(errorOf(base + "extra: {a: 1, a: 2}\n"),
+            "m.yaml:4: key 'extra.a' given twice (first on line 4)");
+}
+
+TEST(MapYaml, ControlBytesInErrorsAreEscaped) {
+  const std::string e = errorOf("image: a.pgm\nresolution: \"\\e[2J\"\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(e, "m.yaml:2: key 'resolution': expected a finite number, got '\\x1b[2J'");
 }
 
 TEST(MapYaml, RealMapQuirks) {
@@ -135,14 +163,14 @@ TEST(MapYaml, SyntaxAndShapeErrors) {
             "resolution, origin, ...), got a list");
   const std::string bad = errorOf("image: a.pgm\norigin: [0, 0, 0\nresolution: 1\n");
   EXPECT_EQ(bad.rfind("m.yaml:", 0), 0u) << bad;
-  EXPECT_NE(bad.find("invalid YAML"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("YAML syntax"), std::string::npos) << bad;
   EXPECT_EQ(errorOf(std::string_view("image: a\0b\n", 11)),
             "m.yaml:1: unexpected NUL byte (is this a binary file?)");
 }
 
 TEST(MapYaml, HostileInputIsRefusedNotCrashed) {
   EXPECT_EQ(errorOf(std::string(70000, 'a')),
-            "m.yaml: expected a map YAML of at most 65536 bytes, got 70000 bytes");
+            "m.yaml: expected a YAML file of at most 65536 bytes, got 70000 bytes");
   EXPECT_EQ(errorOf("a: " + std::string(5000, '[')),
             "m.yaml:1: nesting of [ ] / { } deeper than 16");
   std::string dashes;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/unit/support/scratch_dir.hpp"
+
 namespace pecman::mapping::test {
 
 inline std::vector<std::uint8_t> bytes(const std::string& s) {
@@ -42,26 +44,7 @@ inline std::string pgmP2(int w, int h, int maxval, const std::vector<int>& sampl
 }
 
 /// A fresh temporary folder, removed at destruction.
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "pecman-mapping-XXXXXX").string();
-    char* p = mkdtemp(tmpl.data());
-    EXPECT_NE(p, nullptr);
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = test_support::ScratchDir;
 
 inline void writeFile(const std::string& path, const std::vector<std::uint8_t>& b) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);

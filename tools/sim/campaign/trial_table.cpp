@@ -6,6 +6,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "shared/infra/file_input.hpp"
+
 namespace pecman::sim::campaign {
 namespace {
 
@@ -124,11 +126,10 @@ core::Result<TrialRow> parseCsv(const std::string& line) {
 
 core::Result<std::vector<TrialRow>> readCsv(const std::string& path, bool* dropped_partial) {
   if (dropped_partial) *dropped_partial = false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::makeError(path + ": cannot open");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  // Regular files only (a FIFO or device is refused); 28,000 trials are ~6 MB.
+  auto read = infra::readRegularFile(path, std::size_t{256} << 20);
+  if (!read) return read.error();
+  const std::string& text = *read;
   std::vector<TrialRow> rows;
   std::size_t pos = 0, line_no = 0;
   while (pos < text.size()) {
