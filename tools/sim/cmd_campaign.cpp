@@ -62,6 +62,15 @@ std::string commandLine(int argc, char** argv) {
   return s;
 }
 
+// A name given twice would run (or count) its trials twice: refused.
+void refuseRepeats(const std::vector<std::string>& names, const std::string& option) {
+  std::set<std::string> seen;
+  for (const std::string& n : names) {
+    if (!seen.insert(n).second)
+      throw CliError(option + ": '" + n + "' is given twice (list each once)");
+  }
+}
+
 std::vector<std::string> scenarioList(const std::vector<std::string>& names) {
   std::vector<std::string> out;
   for (const std::string& n : names) {
@@ -73,6 +82,7 @@ std::vector<std::string> scenarioList(const std::vector<std::string>& names) {
       out.push_back(n);
     }
   }
+  refuseRepeats(out, "--scenarios");
   return out;
 }
 
@@ -108,12 +118,87 @@ std::pair<double, int> recordRun(const std::string& dir, std::time_t started, do
   return {total, runs};
 }
 
+// Reads a trials.csv into `table` (one row per key); a conflict is an error.
+void readTable(const std::string& csv, cp::TrialTable& table) {
+  const std::size_t repeats = table.repeats;
+  if (auto r = cp::readTrialsCsv(csv, table); !r) throw CliError(r.error().message);
+  if (table.repeats > repeats) {
+    std::fprintf(stderr,
+                 "pecman-sim campaign: %s: %zu repeated rows of the same trial counted once\n",
+                 csv.c_str(), table.repeats - repeats);
+  }
+}
+
 void finishOutputs(const std::string& dir, const cp::RunInfo& info, bool plots) {
-  auto rows = cp::readCsv(dir + "/trials.csv");
-  if (!rows) throw std::runtime_error(rows.error().message);
-  for (const std::string& p : cp::writeOutputs(dir, *rows, info, plots)) {
+  cp::TrialTable table;
+  readTable(dir + "/trials.csv", table);
+  for (const std::string& p : cp::writeOutputs(dir, table.rows, info, plots)) {
     std::fprintf(stderr, "pecman-sim campaign: %s\n", p.c_str());
   }
+}
+
+// Rewrites a trials.csv with `rows` only (through a temporary file, so an
+// interruption leaves the old file whole).
+void rewriteTable(const std::string& csv, const std::vector<cp::TrialRow>& rows) {
+  const std::string tmp = csv + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << cp::csvHeader() << "\n";
+    for (const auto& r : rows) f << cp::toCsv(r) << "\n";
+    if (!f.flush()) throw std::runtime_error(tmp + ": cannot write");
+  }
+  std::filesystem::rename(tmp, csv);
+}
+
+// --resume: the trials of `keys` that DIR/trials.csv does not hold yet.
+// Refuses a directory recorded with another plan, rows that are not trials
+// of this plan and conflicting rows (each named by file and line); an empty
+// file or an interrupted last line holds nothing and is started afresh.
+std::vector<cp::TrialKey> resumeTodo(const std::string& dir, const std::vector<cp::TrialKey>& keys,
+                                     const std::string& plan) {
+  const std::string csv = dir + "/trials.csv";
+  std::ifstream pf(dir + "/campaign.plan");
+  std::string old_plan;
+  if (std::getline(pf, old_plan)) {
+    if (const std::string diff = cp::planDifference(old_plan, plan); !diff.empty()) {
+      throw CliError(
+          "--resume: " + dir + "/campaign.plan records another trial plan (" + diff +
+          "); resume with the recorded options, or run the new plan in another --out and "
+          "join them with campaign-merge");
+    }
+  }
+  cp::TrialTable table;
+  if (!std::filesystem::is_regular_file(csv))
+    throw CliError(csv + ": not a regular file (expected a trials.csv)");
+  if (std::filesystem::file_size(csv) == 0) {
+    std::fprintf(
+        stderr,
+        "pecman-sim campaign: %s is empty (0 bytes, no trial recorded): starting it afresh\n",
+        csv.c_str());
+  } else {
+    readTable(csv, table);
+  }
+  const std::set<cp::TrialKey> wanted(keys.begin(), keys.end());
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    if (!wanted.count(table.rows[i].key)) {
+      throw CliError("--resume: " + table.where[i] + ": trial " + table.rows[i].key.id() +
+                     " is not one of this campaign's trials (" + plan + ")");
+    }
+  }
+  if (table.dropped_partial || table.repeats > 0 || table.rows.empty()) {
+    rewriteTable(csv, table.rows);
+    if (table.dropped_partial) {
+      std::fprintf(stderr, "pecman-sim campaign: dropped an incomplete last line of %s\n",
+                   csv.c_str());
+    }
+  }
+  std::vector<cp::TrialKey> todo;
+  for (const auto& k : keys) {
+    if (!table.index.count(k)) todo.push_back(k);
+  }
+  std::fprintf(stderr, "pecman-sim campaign: resuming, %zu of %zu trials already done\n",
+               keys.size() - todo.size(), keys.size());
+  return todo;
 }
 
 }  // namespace
@@ -131,7 +216,9 @@ int cmdCampaign(int argc, char** argv) {
   for (const auto& s : strategies) {
     if (auto p = planner::parseStrategy(s); !p) throw CliError("--strategies: " + p.error().message);
   }
+  refuseRepeats(strategies, "--strategies");
   const auto modes = a.list("--modes", {"shared", "independent"});
+  refuseRepeats(modes, "--modes");
   for (const auto& m : modes) {
     if (m != "shared" && m != "independent") throw CliError("--modes: expected shared or independent, got '" + m + "'");
   }
@@ -169,7 +256,9 @@ int cmdCampaign(int argc, char** argv) {
                                " time-limit=" + std::to_string(base.config.time_limit) +
                                " king=" + king + " timing=" + (timing ? "on" : "off");
   const std::string settings_file = out + "/campaign.settings";
-  std::set<std::string> have;
+  const std::size_t planned = keys.size();
+  const std::string plan =
+      cp::planLine(scenarios, static_cast<int>(*trials), seed_base, strategies, modes, shard);
   if (std::filesystem::exists(csv)) {
     if (!resume) throw CliError(csv + " exists: add --resume to continue it, or choose another --out");
     std::ifstream sf(settings_file);
@@ -178,27 +267,12 @@ int cmdCampaign(int argc, char** argv) {
     if (sf && old_settings != settings) {
       throw CliError("--resume: " + csv + " was made with " + old_settings + ", not " + settings);
     }
-    bool partial = false;
-    auto rows = cp::readCsv(csv, &partial);
-    if (!rows) throw CliError(rows.error().message);
-    if (partial) {  // drop the interrupted last line
-      std::ofstream f(csv, std::ios::trunc);
-      f << cp::csvHeader() << "\n";
-      for (const auto& r : *rows) f << cp::toCsv(r) << "\n";
-      std::fprintf(stderr, "pecman-sim campaign: dropped an incomplete last line of %s\n", csv.c_str());
-    }
-    for (const auto& r : *rows) have.insert(r.key.id());
-    std::vector<cp::TrialKey> todo;
-    for (const auto& k : keys) {
-      if (!have.count(k.id())) todo.push_back(k);
-    }
-    std::fprintf(stderr, "pecman-sim campaign: resuming, %zu of %zu trials already done\n",
-                 keys.size() - todo.size(), keys.size());
-    keys.swap(todo);
+    keys = resumeTodo(out, keys, plan);
   } else {
     std::ofstream f(csv);
     f << cp::csvHeader() << "\n";
   }
+  std::ofstream(out + "/campaign.plan", std::ios::trunc) << plan << "\n";
   std::ofstream(settings_file, std::ios::trunc) << settings << "\n";
   std::FILE* f = std::fopen(csv.c_str(), "a");
   if (!f) throw std::runtime_error("cannot append to " + csv);
@@ -236,6 +310,8 @@ int cmdCampaign(int argc, char** argv) {
   info.wall_clock_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::tie(info.wall_clock_total_s, info.runs) = recordRun(out, started, info.wall_clock_s, done, jobs);
   info.jobs = jobs;
+  info.interrupted = !completed;
+  info.planned = planned;
   info.command = commandLine(argc, argv);
   info.machine = machine();
   finishOutputs(out, info, plots);
@@ -277,22 +353,23 @@ int cmdCampaignMerge(int argc, char** argv) {
       throw CliError(in + " was made with " + line + ", the others with " + settings);
     }
   }
-  std::map<std::string, cp::TrialRow> merged;
+  // One row per trial over all inputs; the same trial with two results is
+  // an error naming both lines.
+  cp::TrialTable merged;
   for (const std::string& in : inputs) {
-    auto rows = cp::readCsv(in + "/trials.csv");
-    if (!rows) throw CliError(rows.error().message);
-    for (auto& r : *rows) merged.emplace(r.key.id(), std::move(r));
+    merged.dropped_partial = false;
+    readTable(in + "/trials.csv", merged);
+    if (merged.dropped_partial) {
+      std::fprintf(stderr,
+                   "pecman-sim campaign-merge: ignored an incomplete last line of %s/trials.csv\n",
+                   in.c_str());
+    }
   }
   std::filesystem::create_directories(out);
   std::vector<cp::TrialRow> sorted;
-  for (auto& [id, r] : merged) sorted.push_back(std::move(r));
-  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.key < y.key; });
+  for (const auto& [key, i] : merged.index) sorted.push_back(merged.rows[i]);
   if (!settings.empty()) std::ofstream(out + "/campaign.settings", std::ios::trunc) << settings << "\n";
-  {
-    std::ofstream f(out + "/trials.csv");
-    f << cp::csvHeader() << "\n";
-    for (const auto& r : sorted) f << cp::toCsv(r) << "\n";
-  }
+  rewriteTable(out + "/trials.csv", sorted);
   cp::RunInfo info;
   info.command = commandLine(argc, argv);
   finishOutputs(out, info, plots);

@@ -104,10 +104,12 @@ TEST_F(CampaignCliTest, JobsShardsAndMergeGiveTheSameTable) {
 
 TEST_F(CampaignCliTest, ResumeRunsOnlyWhatIsMissing) {
   ASSERT_EQ(sim(campaign("fresh", "--trials 2 --jobs 2")).code, 0);
-  ASSERT_EQ(sim(campaign("resumed", "--trials 1 --jobs 2")).code, 0);
-  // An interrupted write leaves half a line behind.
+  ASSERT_EQ(sim(campaign("resumed", "--trials 2 --jobs 2")).code, 0);
+  // As if interrupted after 8 trials: the first 8 rows, then half a line.
   {
-    std::ofstream f(root_ / "resumed" / "trials.csv", std::ios::app);
+    const auto lines = sortedRows(root_ / "resumed" / "trials.csv");
+    std::ofstream f(root_ / "resumed" / "trials.csv", std::ios::trunc);
+    for (std::size_t i = 0; i < 9; ++i) f << lines[i] << "\n";
     f << "office,2,4,lazy-eager,sha";
   }
   SimRun again = sim(campaign("resumed", "--trials 2 --jobs 2"));
@@ -128,7 +130,7 @@ TEST_F(CampaignCliTest, ResumeRunsOnlyWhatIsMissing) {
     for (std::string l; std::getline(runs, l);) lines.push_back(l);
     ASSERT_EQ(lines.size(), 3u) << read(root_ / "resumed" / "runs.csv");
     EXPECT_EQ(lines[0], "started_utc,wall_s,trials,jobs");
-    EXPECT_NE(lines[1].find(",8,2"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[1].find(",16,2"), std::string::npos) << lines[1];
     EXPECT_NE(lines[2].find(",8,2"), std::string::npos) << lines[2];
     EXPECT_NE(read(root_ / "resumed" / "REPORT.md").find("Over all 2 runs"), std::string::npos);
   }
@@ -166,6 +168,84 @@ TEST_F(CampaignCliTest, BadOptionsAreNamed) {
   SimRun m = sim("campaign-merge --out " + (root_ / "m").string() + " " + (root_ / "nothing").string());
   EXPECT_NE(m.code, 0);
   EXPECT_NE(m.output.find("nothing"), std::string::npos) << m.output;
+}
+
+// One office trial: quick enough to run many times.
+std::string oneTrial(const fs::path& dir, const std::string& extra = "",
+                     const std::string& plan = "--trials 1 --strategies swift") {
+  return "campaign --scenarios office --modes shared --pedestrians 5 --no-timing --no-plots --jobs "
+         "1 --out " +
+         dir.string() + " " + plan + " " + extra;
+}
+
+void append(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::app) << text;
+}
+
+TEST_F(CampaignCliTest, AZeroByteTableIsStartedAfresh) {
+  fs::create_directories(root_ / "z");
+  std::ofstream(root_ / "z" / "trials.csv").close();
+  SimRun r = sim(oneTrial(root_ / "z", "--resume"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("empty (0 bytes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 trials run"), std::string::npos) << r.output;
+  const auto rows = sortedRows(root_ / "z" / "trials.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rfind("scenario,seed,", 0), 0u) << rows[0];
+  SimRun again = sim(oneTrial(root_ / "z", "--resume"));
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("1 of 1 trials already done"), std::string::npos) << again.output;
+}
+
+TEST_F(CampaignCliTest, ResumeKeepsOneRowPerTrialOfItsOwnPlan) {
+  const fs::path d = root_ / "d", csv = d / "trials.csv";
+  ASSERT_EQ(sim(oneTrial(d)).code, 0);
+  const std::string row = sortedRows(csv)[1];
+  // Another plan is refused, naming what differs.
+  for (const std::string& other : {std::string("--trials 2 --strategies swift"),
+                                   std::string("--trials 1 --strategies swift --seed-base 7"),
+                                   std::string("--trials 1 --strategies swift,lazy-eager")}) {
+    SimRun r = sim(oneTrial(d, "--resume", other));
+    EXPECT_EQ(r.code, 2) << other << "\n" << r.output;
+    EXPECT_NE(r.output.find("records another trial plan"), std::string::npos) << other << "\n"
+                                                                              << r.output;
+  }
+  SimRun twice =
+      sim("campaign --scenarios office,office --trials 1 --out " + (root_ / "tw").string());
+  EXPECT_EQ(twice.code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("'office' is given twice"), std::string::npos) << twice.output;
+  // A repeated row is counted once.
+  append(csv, row + "\n");
+  SimRun rep = sim(oneTrial(d, "--resume"));
+  ASSERT_EQ(rep.code, 0) << rep.output;
+  EXPECT_NE(rep.output.find("1 repeated rows"), std::string::npos) << rep.output;
+  EXPECT_NE(read(d / "summary.json").find("\"trials_total\": 1,"), std::string::npos)
+      << read(d / "summary.json");
+  EXPECT_EQ(sortedRows(csv).size(), 2u);
+  // The same trial with another result: an error naming both lines.
+  std::string crashed = row;
+  crashed.replace(crashed.find(",ok,"), 4, ",crash,");
+  append(csv, crashed + "\n");
+  SimRun conflict = sim(oneTrial(d, "--resume"));
+  EXPECT_EQ(conflict.code, 2) << conflict.output;
+  EXPECT_NE(conflict.output.find(csv.string() + ":3"), std::string::npos) << conflict.output;
+  EXPECT_NE(conflict.output.find(csv.string() + ":2"), std::string::npos) << conflict.output;
+  SimRun merge =
+      sim("campaign-merge --no-plots --out " + (root_ / "m").string() + " " + d.string());
+  EXPECT_EQ(merge.code, 2) << merge.output;
+  EXPECT_NE(merge.output.find(csv.string() + ":3"), std::string::npos) << merge.output;
+  // A row of another scenario is not this campaign's.
+  std::string foreign = row;
+  foreign.replace(0, foreign.find(','), "building");
+  std::ofstream(csv, std::ios::trunc) << sortedRows(csv)[0] << "\n"
+                                      << row << "\n"
+                                      << foreign << "\n";
+  SimRun alien = sim(oneTrial(d, "--resume"));
+  EXPECT_EQ(alien.code, 2) << alien.output;
+  EXPECT_NE(alien.output.find(csv.string() +
+                              ":3: trial building/1/swift/shared is not one of this campaign"),
+            std::string::npos)
+      << alien.output;
 }
 
 }  // namespace

@@ -68,6 +68,23 @@ TEST(CampaignSummaryTest, ReportShowsOursAndThePapers) {
   EXPECT_NE(md.find("--trials 3"), std::string::npos);
 }
 
+TEST(CampaignSummaryTest, AnInterruptedRunSaysSo) {
+  RunInfo info;
+  const auto rows = table();
+  const std::string finished = reportMarkdown(summaryJson(rows, info));
+  EXPECT_EQ(finished.find("nterrupted"), std::string::npos);
+  EXPECT_FALSE(summaryJson(rows, info).contains("interrupted"));  // a finished summary is unchanged
+  info.interrupted = true;
+  info.planned = rows.size() + 13;
+  const auto s = summaryJson(rows, info);
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  const std::string md = reportMarkdown(s);
+  EXPECT_NE(md.find("**Interrupted** (SIGINT/SIGTERM): " + std::to_string(rows.size()) + " of " +
+                    std::to_string(rows.size() + 13) + " planned trials"),
+            std::string::npos)
+      << md;
+}
+
 TEST(CampaignSummaryTest, PerceptionPairsBySeed) {
   // Seeds 1..40: shared is 10.1-13 s faster on 30 seeds and 5 s slower on 10.
   std::vector<TrialRow> rows;

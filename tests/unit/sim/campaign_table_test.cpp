@@ -109,6 +109,58 @@ TEST(CampaignTableTest, ReadDropsAnInterruptedLastLine) {
   EXPECT_FALSE(readCsv(path.string()));
 }
 
+TEST(CampaignTableTest, AnEmptyTableIsAnErrorAndAPartialHeaderIsDropped) {
+  TrialTable t;
+  auto e = parseTrialsCsv("", "d/trials.csv", t);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("d/trials.csv: empty (0 bytes)"), std::string::npos)
+      << e.error().message;
+  ASSERT_TRUE(
+      parseTrialsCsv(csvHeader().substr(0, 9), "d/trials.csv", t));  // cut while writing the header
+  EXPECT_TRUE(t.dropped_partial);
+  EXPECT_TRUE(t.rows.empty());
+  e = parseTrialsCsv("garbage", "d/trials.csv", t);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("d/trials.csv:1: not a trials.csv header"), std::string::npos);
+}
+
+TEST(CampaignTableTest, OneRowPerKeyAndAConflictNamesBothLines) {
+  TrialRow a = sampleRow();
+  TrialRow retimed = a;
+  retimed.wall_ms += 5.0;  // clock-measured: the same result
+  TrialRow other = sampleRow();
+  other.key.seed = 18;
+  TrialTable t;
+  const std::string text = csvHeader() + "\n" + toCsv(a) + "\n" + toCsv(other) + "\n" + toCsv(a) +
+                           "\n" + toCsv(retimed) + "\n";
+  ASSERT_TRUE(parseTrialsCsv(text, "x.csv", t));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.repeats, 2u);
+  EXPECT_EQ(t.where[0], "x.csv:2");
+  EXPECT_EQ(t.where[1], "x.csv:3");
+  EXPECT_EQ(t.rows[0].wall_ms, a.wall_ms);  // the first row is kept
+  TrialRow crashed = a;
+  crashed.status = "crash";
+  crashed.success = false;
+  auto e = parseTrialsCsv(csvHeader() + "\n" + toCsv(crashed) + "\n", "y.csv", t);  // a second file
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("y.csv:2"), std::string::npos) << e.error().message;
+  EXPECT_NE(e.error().message.find("x.csv:2"), std::string::npos) << e.error().message;
+  EXPECT_NE(e.error().message.find(a.key.id()), std::string::npos) << e.error().message;
+}
+
+TEST(CampaignTableTest, PlanDifferenceNamesEveryField) {
+  const std::string p = planLine({"office", "building"}, 2, 1, {"swift"}, {"shared"}, {0, 1});
+  EXPECT_EQ(
+      p, "scenarios=office,building trials=2 seed-base=1 strategies=swift modes=shared shard=0/1");
+  EXPECT_EQ(planDifference(p, p), "");
+  const std::string q = planLine({"office", "building"}, 3, 5, {"swift"}, {"shared"}, {1, 2});
+  EXPECT_EQ(planDifference(p, q),
+            "trials: recorded 2, given 3; seed-base: recorded 1, given 5; shard: recorded 0/1, "
+            "given 1/2");
+  EXPECT_NE(planDifference("trials=2", p).find("scenarios: recorded (none)"), std::string::npos);
+}
+
 TEST(CampaignTableTest, EnumerationOrderAndShardsPartitionIt) {
   const auto all = enumerateTrials({"office", "building"}, 3, 10, {"lazy-eager", "swift"},
                                    {"shared", "independent"});

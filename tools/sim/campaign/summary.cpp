@@ -185,6 +185,10 @@ nlohmann::json summaryJson(const std::vector<TrialRow>& rows, const RunInfo& inf
   j["jobs"] = info.jobs;
   j["command"] = info.command;
   j["machine"] = info.machine;
+  if (info.interrupted) {  // only then: a finished campaign's summary is unchanged
+    j["interrupted"] = true;
+    j["trials_planned"] = info.planned;
+  }
   nlohmann::json groups = nlohmann::json::array();
   for (const auto& [key, g] : aggregate(rows)) {
     const auto p1 = key.find('|'), p2 = key.rfind('|');
@@ -247,6 +251,11 @@ std::string reportMarkdown(const nlohmann::json& s) {
      << s["jobs"].get<int>() << " jobs";
   if (!s["machine"].get<std::string>().empty()) os << " on " << s["machine"].get<std::string>();
   os << ".";
+  if (s.contains("trials_planned")) {  // written only for an interrupted run
+    os << " **Interrupted** (SIGINT/SIGTERM): " << s["trials_total"].get<std::size_t>() << " of "
+       << s["trials_planned"].get<std::size_t>()
+       << " planned trials are recorded; `--resume` runs the rest.";
+  }
   if (s.contains("runs") && s["runs"].get<int>() > 1) {
     os << " Over all " << s["runs"].get<int>() << " runs on this directory (runs.csv, resumed): "
        << fmt(s["wall_clock_total_s"].get<double>() / 3600.0, 2) << " h.";

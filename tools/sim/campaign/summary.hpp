@@ -53,6 +53,8 @@ struct RunInfo {
   double wall_clock_total_s = 0.0;  ///< every invocation on the directory (runs.csv); 0: unknown
   int runs = 0;                     ///< how many invocations that total covers
   int jobs = 0;
+  bool interrupted = false;  ///< SIGINT/SIGTERM stopped this invocation before its last trial
+  std::size_t planned = 0;   ///< trials this invocation's plan holds (reported when interrupted)
   std::string command;
   std::string machine;
 };

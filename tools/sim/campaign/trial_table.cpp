@@ -1,5 +1,6 @@
 #include "tools/sim/campaign/trial_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -122,34 +123,72 @@ core::Result<TrialRow> parseCsv(const std::string& line) {
   return r;
 }
 
-core::Result<std::vector<TrialRow>> readCsv(const std::string& path, bool* dropped_partial) {
-  if (dropped_partial) *dropped_partial = false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::makeError(path + ": cannot open");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  std::vector<TrialRow> rows;
+bool sameResult(const TrialRow& a, const TrialRow& b) {
+  auto untimed = [](TrialRow r) {
+    r.replan_ms = r.wall_ms = r.cpu_ms = 0.0;
+    return toCsv(r);
+  };
+  return untimed(a) == untimed(b);
+}
+
+core::Result<void> TrialTable::add(TrialRow row, std::string at) {
+  const auto [it, fresh] = index.emplace(row.key, rows.size());
+  if (!fresh) {
+    const std::size_t i = it->second;
+    if (sameResult(rows[i], row)) {
+      ++repeats;
+      return {};
+    }
+    return core::makeError(at + ": trial " + row.key.id() + " (" + row.status +
+                           ") was already recorded with " + "another result at " + where[i] + " (" +
+                           rows[i].status + "); remove one of the two lines");
+  }
+  rows.push_back(std::move(row));
+  where.push_back(std::move(at));
+  return {};
+}
+
+core::Result<void> parseTrialsCsv(const std::string& text, const std::string& name,
+                                  TrialTable& into) {
+  if (text.empty())
+    return core::makeError(name + ": empty (0 bytes), expected the trials.csv header");
   std::size_t pos = 0, line_no = 0;
   while (pos < text.size()) {
     const auto nl = text.find('\n', pos);
     ++line_no;
+    const std::string line =
+        text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    const std::string at = name + ":" + std::to_string(line_no);
+    if (line_no == 1 && line != csvHeader() &&
+        (nl != std::string::npos || csvHeader().compare(0, line.size(), line) != 0)) {
+      return core::makeError(at + ": not a trials.csv header");
+    }
     if (nl == std::string::npos) {  // interrupted write: no newline
-      if (dropped_partial) *dropped_partial = true;
+      into.dropped_partial = true;
       break;
     }
-    const std::string line = text.substr(pos, nl - pos);
     pos = nl + 1;
-    if (line_no == 1) {
-      if (line != csvHeader()) return core::makeError(path + ":1: not a trials.csv header");
-      continue;
-    }
-    if (line.empty()) continue;
+    if (line_no == 1 || line.empty()) continue;
     auto r = parseCsv(line);
-    if (!r) return core::makeError(path + ":" + std::to_string(line_no) + ": " + r.error().message);
-    rows.push_back(std::move(r).value());
+    if (!r) return core::makeError(at + ": " + r.error().message);
+    if (auto added = into.add(std::move(r).value(), at); !added) return added;
   }
-  return rows;
+  return {};
+}
+
+core::Result<void> readTrialsCsv(const std::string& path, TrialTable& into) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return core::makeError(path + ": cannot open");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parseTrialsCsv(buf.str(), path, into);
+}
+
+core::Result<std::vector<TrialRow>> readCsv(const std::string& path, bool* dropped_partial) {
+  TrialTable t;
+  if (auto r = readTrialsCsv(path, t); !r) return r.error();
+  if (dropped_partial) *dropped_partial = t.dropped_partial;
+  return std::move(t.rows);
 }
 
 std::vector<TrialKey> enumerateTrials(const std::vector<std::string>& scenarios, int trials,
@@ -181,6 +220,59 @@ std::vector<TrialKey> shardOf(const std::vector<TrialKey>& all, Shard s) {
   std::vector<TrialKey> out;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(s.count)) == s.index) out.push_back(all[i]);
+  }
+  return out;
+}
+
+namespace {
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& x : v) out += (out.empty() ? "" : ",") + x;
+  return out;
+}
+
+// "k=v k=v" -> (k, v) pairs in order; a word without '=' is its own key.
+std::vector<std::pair<std::string, std::string>> planFields(const std::string& line) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) {
+    const auto eq = w.find('=');
+    out.emplace_back(w.substr(0, eq), eq == std::string::npos ? "" : w.substr(eq + 1));
+  }
+  return out;
+}
+
+std::string fieldOf(const std::vector<std::pair<std::string, std::string>>& fields,
+                    const std::string& key) {
+  for (const auto& [k, v] : fields) {
+    if (k == key) return v;
+  }
+  return "(none)";
+}
+
+}  // namespace
+
+std::string planLine(const std::vector<std::string>& scenarios, int trials,
+                     std::uint64_t first_seed, const std::vector<std::string>& strategies,
+                     const std::vector<std::string>& modes, Shard shard) {
+  return "scenarios=" + joined(scenarios) + " trials=" + std::to_string(trials) +
+         " seed-base=" + std::to_string(first_seed) + " strategies=" + joined(strategies) +
+         " modes=" + joined(modes) + " shard=" + std::to_string(shard.index) + "/" +
+         std::to_string(shard.count);
+}
+
+std::string planDifference(const std::string& recorded, const std::string& given) {
+  const auto old_fields = planFields(recorded), new_fields = planFields(given);
+  std::vector<std::string> keys;
+  for (const auto& f : new_fields) keys.push_back(f.first);
+  for (const auto& f : old_fields) {
+    if (std::find(keys.begin(), keys.end(), f.first) == keys.end()) keys.push_back(f.first);
+  }
+  std::string out;
+  for (const std::string& k : keys) {
+    const std::string was = fieldOf(old_fields, k), now = fieldOf(new_fields, k);
+    if (was != now) out += (out.empty() ? "" : "; ") + k + ": recorded " + was + ", given " + now;
   }
   return out;
 }
