@@ -1,21 +1,23 @@
 // The Unix-datagram virtual CAN bus ("unix:/dir").
 //
 // Design: a bus is a directory. Every endpoint binds its own SOCK_DGRAM
-// socket "<dir>/ep-<pid>-<n>" and keeps a fixed-size table of peers (the
-// other "ep-*" sockets in the directory). send() stats the directory once;
-// when its mtime changed (an endpoint joined or left, or the "down" marker
-// appeared or went) - or is so recent that a change in the same
-// coarse-clock tick could hide behind it - the table is rebuilt from the
-// directory. The 16-byte `struct can_frame` then goes to every peer with
-// MSG_DONTWAIT: a peer whose socket is gone (ENOENT) or dead (ECONNREFUSED:
-// its stale file is unlinked) is dropped; a full peer queue (EAGAIN) drops
-// that frame for that peer only (like a CAN node with a full receive FIFO).
+// socket "<dir>/ep-<pid>-<n>" and keeps a table of peers: the other "ep-*"
+// sockets in the directory, any number of them (files of other types are
+// ignored). send() stats the directory once; when its mtime changed (an
+// endpoint joined or left, or the "down" marker appeared or went) - or is so
+// recent that a change in the same coarse-clock tick could hide behind it -
+// the table is rebuilt from the directory. The 16-byte `struct can_frame`
+// then goes to every peer with MSG_DONTWAIT: a peer whose socket is gone
+// (ENOENT) or dead (ECONNREFUSED: its stale socket file is unlinked - never
+// a file of another type) is dropped; a full peer queue (EAGAIN) drops that
+// frame for that peer only (like a CAN node with a full receive FIFO).
 // The file "<dir>/down" marks the whole bus down: send() then returns
 // kBusDown (simulates ENETDOWN).
 //
 // Threads: the peer table belongs to the sending thread; receive() only
 // reads the socket. No locks. Allocation only while rescanning the
-// directory (opendir), i.e. when endpoints join or leave, never per frame.
+// directory (opendir, the peer table growing), i.e. when endpoints join or
+// leave, never per frame.
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/socket.h>
@@ -23,11 +25,11 @@
 #include <sys/un.h>
 #include <unistd.h>
 
-#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <vector>
 
 #include "onboard/drivers/can/can_bus.hpp"
 #include "onboard/drivers/can/linux_can.hpp"
@@ -35,7 +37,6 @@
 namespace pecman::can_driver {
 namespace {
 
-constexpr std::size_t kMaxPeers = 32;
 // A directory mtime younger than this may hide a second change in the same
 // coarse-clock tick: keep rescanning until it is older.
 constexpr double kRecentSeconds = 0.05;
@@ -49,6 +50,24 @@ struct Peer {
 };
 
 std::atomic<unsigned> g_endpoint_counter{0};
+
+// True for a socket file (not following a symlink): the only kind of file
+// the bus sends to or removes.
+bool isSocket(const char* path) {
+  struct stat st;
+  return ::lstat(path, &st) == 0 && S_ISSOCK(st.st_mode);
+}
+
+// True for a socket file nobody is bound to (connecting is refused).
+bool staleSocket(const sockaddr_un& addr, socklen_t len) {
+  if (!isSocket(addr.sun_path)) return false;
+  const int probe = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (probe < 0) return false;
+  const bool refused =
+      ::connect(probe, reinterpret_cast<const sockaddr*>(&addr), len) < 0 && errno == ECONNREFUSED;
+  ::close(probe);
+  return refused;
+}
 
 core::Error sysError(const std::string& what, int e) {
   return core::makeError(what + ": " + std::strerror(e));
@@ -111,8 +130,9 @@ class UnixBus final : public CanBus {
       p.addr.sun_path[dlen] = '/';
       std::memcpy(p.addr.sun_path + dlen + 1, e->d_name, nlen + 1);
       p.len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + dlen + nlen + 2);
-      if (p.same(self_, self_len_)) continue;
-      if (npeers_ < kMaxPeers) peers_[npeers_++] = p;
+      if (p.same(self_, self_len_) || !isSocket(p.addr.sun_path)) continue;
+      if (npeers_ == peers_.size()) peers_.push_back(p);
+      peers_[npeers_++] = p;
     }
     ::closedir(d);
     bus_down_ = down;
@@ -186,7 +206,8 @@ class UnixBus final : public CanBus {
     if (n >= 0) return true;
     const int e = errno;
     if (e == ECONNREFUSED || e == ENOENT || e == ENOTSOCK) {
-      if (e == ECONNREFUSED) ::unlink(p.addr.sun_path);  // stale socket of a dead endpoint
+      // A socket nobody is bound to: the stale file of a dead endpoint.
+      if (e == ECONNREFUSED && isSocket(p.addr.sun_path)) ::unlink(p.addr.sun_path);
       peers_[i] = peers_[--npeers_];
       return false;
     }
@@ -204,7 +225,7 @@ class UnixBus final : public CanBus {
   sockaddr_un self_;
   socklen_t self_len_;
   // Send-thread state.
-  std::array<Peer, kMaxPeers> peers_{};
+  std::vector<Peer> peers_;  // [0, npeers_) in use; grows in rescan() only
   std::size_t npeers_ = 0;
   timespec mtime_{};
   bool bus_down_ = false;
@@ -235,12 +256,20 @@ core::Result<std::unique_ptr<CanBus>> openUnixBus(const std::string& dir_in) {
   const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd < 0) return sysError(spec + ": socket(AF_UNIX, SOCK_DGRAM)", errno);
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&self), len) < 0) {
-    // A stale file of an earlier process with the same pid: replace it once.
-    if (errno != EADDRINUSE || ::unlink(path.c_str()) < 0 ||
-        ::bind(fd, reinterpret_cast<const sockaddr*>(&self), len) < 0) {
-      const int e = errno;
+    // A stale socket of an earlier process with the same pid: replace it
+    // once. Anything else in the way (a live socket, a file, a symlink) stays.
+    const int e = errno;
+    if (e == EADDRINUSE && !staleSocket(self, len)) {
       ::close(fd);
-      return sysError(spec + ": bind " + path, e);
+      return core::makeError(
+          spec + ": bind " + path +
+          ": the name is taken by a file that is not a stale socket of this bus (left alone)");
+    }
+    if (e != EADDRINUSE || ::unlink(path.c_str()) < 0 ||
+        ::bind(fd, reinterpret_cast<const sockaddr*>(&self), len) < 0) {
+      const int e2 = e == EADDRINUSE ? errno : e;
+      ::close(fd);
+      return sysError(spec + ": bind " + path, e2);
     }
   }
   auto bus = std::make_unique<UnixBus>(fd, dir, self, len);

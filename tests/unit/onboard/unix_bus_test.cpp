@@ -1,3 +1,4 @@
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -160,6 +161,47 @@ TEST_F(UnixBusTest, StaleSocketOfADeadProcessIsRemoved) {
   ASSERT_EQ(::stat(stale.c_str(), &st), 0);
   EXPECT_EQ(a->send(can::makeFrame(0x10, 0)), SendStatus::kOk);
   EXPECT_NE(::stat(stale.c_str(), &st), 0);  // unlinked
+}
+
+TEST_F(UnixBusTest, FilesThatAreNotSocketsAreNeverTouched) {
+  auto a = open();
+  ASSERT_TRUE(a);
+  const std::string file = dir_ + "/ep-notes.txt", link = dir_ + "/ep-link",
+                    target = root_ + "/precious";
+  std::ofstream(file) << "keep me\n";
+  std::ofstream(target) << "keep me too\n";
+  ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
+  ::utimensat(AT_FDCWD, dir_.c_str(), nullptr, 0);  // make sure the next send rescans
+  EXPECT_EQ(a->send(can::makeFrame(0x10, 0)), SendStatus::kOk);
+  EXPECT_EQ(a->send(can::makeFrame(0x11, 0)), SendStatus::kOk);
+  struct stat st;
+  EXPECT_EQ(::lstat(file.c_str(), &st), 0) << "regular file deleted";
+  EXPECT_EQ(::lstat(link.c_str(), &st), 0) << "symlink deleted";
+  EXPECT_EQ(::stat(target.c_str(), &st), 0);
+  // Nor one in the way of a new endpoint's own name: bind fails and says so.
+  const std::string own = dir_ + "/ep-" + std::to_string(::getpid()) + "-";
+  constexpr int kNames = 1024;  // more than this process opens endpoints
+  for (int n = 0; n < kNames; ++n) std::ofstream(own + std::to_string(n)) << "x";
+  auto r = openCanBus("unix:" + dir_);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("not a stale socket"), std::string::npos) << r.error().message;
+  for (int n = 0; n < kNames; ++n)
+    ASSERT_EQ(::lstat((own + std::to_string(n)).c_str(), &st), 0) << n;
+}
+
+TEST_F(UnixBusTest, MoreThan32PeersAllReceive) {
+  std::vector<std::unique_ptr<CanBus>> ep;
+  for (int i = 0; i < 41; ++i) {
+    ep.push_back(open());
+    ASSERT_TRUE(ep.back());
+  }
+  const can::CanFrame f = can::makeFrame(0x42, 0);
+  ASSERT_EQ(ep[0]->send(f), SendStatus::kOk);
+  can::CanFrame got;
+  for (int i = 1; i < 41; ++i) {
+    ASSERT_EQ(recv(*ep[static_cast<std::size_t>(i)], got), RecvStatus::kFrame) << "endpoint " << i;
+    EXPECT_EQ(got, f);
+  }
 }
 
 TEST(CanBusSpec, BadSpecsAreExplained) {
