@@ -2,10 +2,13 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "central/mapping/grid_walls.hpp"
 #include "central/mapping/map_loader.hpp"
@@ -104,6 +107,33 @@ std::string header(const Options& o, const LoadedMap& m) {
   return os.str();
 }
 
+// True when `a` and `b` name the same file (the same inode, or the same
+// path once made absolute, for files that do not exist yet).
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  const auto ca = std::filesystem::weakly_canonical(a, ec);
+  const auto cb = ec ? std::filesystem::path() : std::filesystem::weakly_canonical(b, ec);
+  return !ec && ca == cb;
+}
+
+// An output that would overwrite an input (or the other output): the message
+// naming both, or empty when all outputs are distinct files.
+std::string clobberedInput(const Options& o, const std::string& image_path) {
+  std::vector<std::pair<std::string, std::string>> outs = {{"--out", o.out}};
+  if (o.png) outs.emplace_back("--png", *o.png);
+  const std::pair<std::string, std::string> ins[] = {{"the map (--map)", o.map},
+                                                     {"the map's image", image_path}};
+  for (const auto& [opt, path] : outs) {
+    for (const auto& [what, in] : ins) {
+      if (sameFile(path, in))
+        return opt + " " + path + " is " + what + " " + in + ": refusing to overwrite an input";
+    }
+  }
+  if (o.png && sameFile(o.out, *o.png)) return "--out and --png are the same file " + o.out;
+  return "";
+}
+
 }  // namespace
 
 int map2wallsMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
@@ -123,6 +153,10 @@ int map2wallsMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   auto map = loadMap(o.map);
   if (!map) {
     err << "pecman-map2walls: " << map.error().message << "\n";
+    return 2;
+  }
+  if (const std::string clash = clobberedInput(o, map->image_path); !clash.empty()) {
+    err << "pecman-map2walls: " << clash << "\n";
     return 2;
   }
   auto walls = extractWalls(map->grid, o.extract);

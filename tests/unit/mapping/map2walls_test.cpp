@@ -1,9 +1,12 @@
 #include "central/mapping/tools/map2walls.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "central/mapping/grid_walls.hpp"
@@ -96,6 +99,45 @@ TEST(Map2Walls, BadInputExitsWithStatus2AndAMessage) {
   r = run({"--help"});
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("usage: pecman-map2walls"), std::string::npos);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Map2Walls, NeverOverwritesItsInputs) {
+  test::TempDir dir;
+  const std::string yaml = dir.file("b.yaml"), image = dir.file("building_31.png");
+  std::filesystem::copy_file(kBuilding, yaml);
+  std::filesystem::copy_file(test::realMapsDir() + "/building_31.png", image);
+  const std::string yaml_text = fileText(yaml), image_bytes = fileText(image);
+  ASSERT_FALSE(yaml_text.empty());
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  } cases[] = {
+      {{"--map", yaml, "--out", yaml}, "--out " + yaml + " is the map (--map)"},
+      {{"--map", yaml, "--out", dir.path().string() + "/./b.yaml"}, "is the map (--map)"},
+      {{"--map", yaml, "--out", dir.file("x.walls"), "--png", image},
+       "--png " + image + " is the map's image"},
+      {{"--map", yaml, "--out", image}, "is the map's image"},
+      {{"--map", yaml, "--out", dir.file("x.walls"), "--png", dir.file("x.walls")},
+       "the same file"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.says;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_EQ(fileText(yaml), yaml_text);
+    EXPECT_EQ(fileText(image), image_bytes);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.walls")));  // nothing written
+  }
+  ASSERT_EQ(::symlink(yaml.c_str(), dir.file("link.walls").c_str()), 0);
+  EXPECT_EQ(run({"--map", yaml, "--out", dir.file("link.walls")}).status, 2);
+  EXPECT_EQ(fileText(yaml), yaml_text);
 }
 
 }  // namespace
