@@ -9,6 +9,7 @@
 #include "shared/core/walls_io.hpp"
 #include "tools/sim/cli_args.hpp"
 #include "tools/sim/commands.hpp"
+#include "tools/sim/simulation.hpp"
 
 namespace pecman::tools {
 namespace {
@@ -19,7 +20,9 @@ constexpr const char* kHelp = R"(usage: pecman-sim plan --walls FILE --start X,Y
 
 Grows a goal-rooted RRT* tree on the walls and prints build time, node count,
 iterations, path cost and the path from start to goal. --clearance is the
-robot radius (default 0.5 m), --step the RRT* steering step (default 1 m).
+distance edges keep from walls (default 0.55 m: robot radius 0.5 m plus the
+0.05 m planning margin, the clearance `pecman-sim run` plans and checks
+reachability with), --step the RRT* steering step (default 1 m).
 Exit status: 0 path found, 3 no path, 2 bad input.
 )";
 
@@ -50,7 +53,7 @@ int cmdPlan(int argc, char** argv) {
   const auto iterations = a.integer("--iterations", 1, 50'000'000);
   const auto nodes = a.integer("--nodes", 1, 50'000'000);
   planner::Params params;
-  params.clearance = a.number("--clearance", params.clearance);
+  params.clearance = a.number("--clearance", sim::SimConfig{}.plannerClearance());
   params.step = a.number("--step", params.step);
   const auto seed = a.integer("--seed", 0, std::numeric_limits<long long>::max());
   const bool json = a.flag("--json");

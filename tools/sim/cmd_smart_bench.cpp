@@ -37,13 +37,16 @@ int cmdSmartBench(int argc, char** argv) {
   if (!speed) throw CliError("missing required option --obstacle-speed V");
   if (!trials) throw CliError("missing required option --trials N");
   if (!seed) throw CliError("missing required option --seed S");
-  if (*speed < 0.0 || *speed > 50.0) throw CliError("--obstacle-speed must be in 0..50 m/s");
-  if (!(cfg.step > 0.0)) throw CliError("--step must be > 0");
-  if (!(cfg.robot_speed > 0.0) || cfg.robot_speed > 50.0) throw CliError("--robot-speed must be in (0, 50]");
-  if (!(cfg.dt > 0.0) || cfg.dt > 1.0) throw CliError("--dt must be in (0, 1] s");
   cfg.obstacle_speed = *speed;
   cfg.trials = static_cast<int>(*trials);
   cfg.seed = static_cast<std::uint64_t>(*seed);
+  if (auto valid = cfg.validate(); !valid) {  // "robot_speed must ..." -> "--robot-speed must ..."
+    std::string m = valid.error().message;
+    for (std::size_t i = 0; i < m.size() && m[i] != ' '; ++i) {
+      if (m[i] == '_') m[i] = '-';
+    }
+    throw CliError("--" + m);
+  }
 
   const sim::SmartBenchResult r = sim::runSmartBench(cfg, &core::steadyClock());
   if (json) {

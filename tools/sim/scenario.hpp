@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,12 +45,18 @@ core::Result<Scenario> generateScenario(const std::string& name, std::uint64_t s
 bool reachable(const core::WallMap& map, core::Vec2 from, core::Vec2 to, double radius,
                double resolution = 0.25);
 
+/// True where a point lies in solid material (e.g. an occupied map cell).
+using SolidFn = std::function<bool(core::Vec2)>;
+
 /// A scenario on given walls (a walls file or a converted real map): uses the
 /// given starts/goals, or picks `agents` start/goal pairs automatically in
-/// free space, far apart and mutually reachable.
+/// free space, far apart and mutually reachable. Free space is what keeps
+/// `robot_radius` from every wall and, if `solid` is given, is not solid
+/// (walls are outlines: the inside of a thick occupied blob has none).
 core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, int agents,
                                        std::uint64_t seed, const std::vector<core::Vec2>& starts,
                                        const std::vector<core::Vec2>& goals, double robot_radius,
-                                       std::optional<int> iterations = std::nullopt);
+                                       std::optional<int> iterations = std::nullopt,
+                                       const SolidFn& solid = {});
 
 }  // namespace pecman::sim

@@ -35,7 +35,7 @@ namespace {
 // Free space for a disc of `radius`, rasterised at `res`: every wall dilated
 // by the radius (half a cell of slack) is blocked.
 struct FreeGrid {
-  FreeGrid(const core::WallMap& map, double radius, double resolution)
+  FreeGrid(const core::WallMap& map, double radius, double resolution, const SolidFn& solid = {})
       : box(map.bounds()), res(resolution) {
     nx = std::max(1, static_cast<int>(std::ceil(box.width() / res)));
     ny = std::max(1, static_cast<int>(std::ceil(box.height() / res)));
@@ -50,10 +50,11 @@ struct FreeGrid {
         }
       }
     }
-    // A disc must also stay inside the bounds.
+    // A disc must also stay inside the bounds, and out of solid material.
     for (int y = 0; y < ny; ++y) {
       for (int x = 0; x < nx; ++x) {
-        if (!box.contains(centre(x, y), -radius)) blocked[index(x, y)] = 1;
+        if (!box.contains(centre(x, y), -radius) || (solid && solid(centre(x, y))))
+          blocked[index(x, y)] = 1;
       }
     }
   }
@@ -81,7 +82,7 @@ struct FreeGrid {
           const int u = x + dx[k], v = y + dy[k];
           if (u < 0 || v < 0 || u >= nx || v >= ny) continue;
           const std::size_t j = index(u, v);
-          if (blocked[j] || comp[j]) continue;
+          if (blocked[j] || comp[j] || !edgeClear(i, j)) continue;
           comp[j] = n;
           q.push_back(j);
         }
@@ -89,8 +90,34 @@ struct FreeGrid {
     }
     return n;
   }
+  // With `exact` set, a step between two free cells next to blocked ones
+  // must itself keep the radius from every wall: between the two discs
+  // around the ends of a door narrower than 2 radius the blocked lens can
+  // be thinner than a cell, and free centres on either side of it would
+  // otherwise connect. (Off for the generated scenarios: their worlds are
+  // fixed by the seed and must not change.)
+  void checkEdges(const core::WallMap* map, double radius) {
+    exact = map;
+    exact_radius = radius;
+    near_blocked.assign(blocked.size(), 0);
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) {
+        for (int v = std::max(0, y - 1); v <= std::min(ny - 1, y + 1); ++v) {
+          for (int u = std::max(0, x - 1); u <= std::min(nx - 1, x + 1); ++u)
+            near_blocked[index(x, y)] |= blocked[index(u, v)];
+        }
+      }
+    }
+  }
+  bool edgeClear(std::size_t i, std::size_t j) const {
+    if (!exact || (!near_blocked[i] && !near_blocked[j])) return true;
+    return exact->segmentClear(centre(i), centre(j), exact_radius);
+  }
   core::Box box;
   double res;
+  const core::WallMap* exact = nullptr;
+  double exact_radius = 0.0;
+  std::vector<std::uint8_t> near_blocked;
   int nx = 1, ny = 1;
   std::vector<std::uint8_t> blocked;
 };
@@ -109,7 +136,7 @@ bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, doub
 core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, int agents,
                                        std::uint64_t seed, const std::vector<Vec2>& starts,
                                        const std::vector<Vec2>& goals, double robot_radius,
-                                       std::optional<int> iterations) {
+                                       std::optional<int> iterations, const SolidFn& solid) {
   Scenario s;
   s.name = std::move(name);
   const double area = walls.bounds().width() * walls.bounds().height();
@@ -119,7 +146,8 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   s.step = area > 4000.0 ? 1.5 : 1.0;
   s.walls = std::move(walls);
   const double res = std::max(0.1, std::sqrt(area / 4e6));
-  const FreeGrid g(s.walls, robot_radius, res);
+  FreeGrid g(s.walls, robot_radius, res, solid);
+  g.checkEdges(&s.walls, robot_radius);
   std::vector<int> comp;
   const int ncomp = g.label(comp);
   if (!starts.empty()) {

@@ -17,7 +17,7 @@ Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::C
   planner::Params p = config_.planner;
   p.iterations = scenario_.iterations;
   p.step = scenario_.step;
-  p.clearance = config_.robot_radius + config_.planning_margin;
+  p.clearance = config_.plannerClearance();
   p.strategy = config_.strategy;
   const core::Box bounds = scenario_.walls.bounds();
   const std::size_t n = std::min(scenario_.starts.size(), scenario_.goals.size());

@@ -48,6 +48,9 @@ struct SimConfig {
   double lookahead = 1.0;        ///< pure-pursuit carrot distance [m]
   double wall_cell = 0.25;       ///< walls are discovered in cells this long (as a SLAM grid) [m]
   double planning_margin = 0.05; ///< planner clearance = robot_radius + this [m]
+  /// The clearance the planner keeps from walls (also what `run` and `plan`
+  /// check reachability with) [m].
+  double plannerClearance() const { return robot_radius + planning_margin; }
   std::uint64_t seed = 1;        ///< pedestrians and planner sampling
   planner::Params planner;       ///< base planner parameters (iterations/step from the scenario)
   FaultConfig faults;            ///< fault injection (faults.hpp); off by default

@@ -7,6 +7,29 @@
 #include "tools/sim/path_follow.hpp"
 
 namespace pecman::sim {
+
+core::Result<void> SmartBenchConfig::validate() const {
+  auto bad = [](const std::string& what, double v) {
+    return core::makeError(what + ", got " + std::to_string(v));
+  };
+  if (!(obstacle_speed >= 0.0 && obstacle_speed <= 50.0))
+    return bad("obstacle_speed must be in 0..50 m/s", obstacle_speed);
+  if (!(robot_speed > 0.0 && robot_speed <= 50.0))
+    return bad("robot_speed must be in (0, 50] m/s", robot_speed);
+  if (!(step > 0.0 && step <= 100.0)) return bad("step must be in (0, 100] m", step);
+  if (!(time_limit > 0.0 && time_limit <= 1e5))
+    return bad("time_limit must be in (0, 1e5] s", time_limit);
+  if (!(dt > 0.0 && dt <= 1.0 && time_limit / dt <= kMaxSteps)) {
+    return bad("dt must be in (0, 1] s and give at most 1e6 steps per trial (dt >= " +
+                   std::to_string(time_limit / kMaxSteps) + " s for the " +
+                   std::to_string(time_limit) + " s time limit)",
+               dt);
+  }
+  if (trials < 1 || obstacles < 0 || !(obstacle_radius > 0.0)) {
+    return core::makeError("trials must be >= 1, obstacles >= 0 and obstacle_radius > 0");
+  }
+  return {};
+}
 namespace {
 
 using core::Vec2;

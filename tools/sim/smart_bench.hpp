@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shared/core/clock.hpp"
+#include "shared/core/result.hpp"
 
 namespace pecman::sim {
 
@@ -23,6 +24,12 @@ struct SmartBenchConfig {
   int iterations = 3000;         ///< RRT* samples for the tree
   double step = 1.0;             ///< RRT* step [m]
   double clearance = 0.0;        ///< robot radius for walls (point robot, as SMART)
+
+  /// A trial runs time_limit / dt control steps: at most this many.
+  static constexpr double kMaxSteps = 1e6;
+  /// Errors start with the field's name (obstacle_speed, robot_speed, step,
+  /// dt, time_limit, trials, obstacles, obstacle_radius).
+  core::Result<void> validate() const;
 };
 
 struct SmartTrial {

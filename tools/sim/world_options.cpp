@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 
 namespace pecman::tools {
 namespace {
@@ -36,6 +37,49 @@ std::vector<core::Vec2> pointList(CliArgs& a, const std::string& name) {
   return out;
 }
 
+// Two robots of radius r closer than 2 r would start (or end) inside each other.
+void refuseOverlaps(const std::vector<core::Vec2>& points, const std::string& name, double radius) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (core::dist(points[i], points[j]) < 2.0 * radius) {
+        throw CliError(name + ": agents " + std::to_string(j) + " and " + std::to_string(i) +
+                       " are " + std::to_string(core::dist(points[i], points[j])) +
+                       " m apart, closer than two robot radii (" + std::to_string(2.0 * radius) +
+                       " m)");
+      }
+    }
+  }
+}
+
+// A --map's walls, and its occupied cells as solid: the walls are only the
+// outlines of occupied regions, so robots must not be placed inside them.
+struct MapWorld {
+  core::WallMap walls{core::Box{}};
+  sim::SolidFn solid;
+};
+
+MapWorld mapWorld(const WorldOptions& w) {
+  auto loaded = mapping::loadMap(w.map_yaml);
+  if (!loaded) throw CliError(loaded.error().message);
+  mapping::ExtractParams ep;
+  ep.unknown_is_wall = w.unknown_is_wall;
+  auto extracted = mapping::extractWalls(loaded->grid, ep);
+  if (!extracted) throw CliError(w.map_yaml + ": " + extracted.error().message);
+  auto m = mapping::toWallMap(*extracted);
+  if (!m) throw CliError(w.map_yaml + ": " + m.error().message);
+  auto grid = std::make_shared<const core::OccupancyGrid>(std::move(loaded->grid));
+  const double occupied = ep.occupied_above;
+  auto solid = [grid, occupied](core::Vec2 p) {  // p in the map frame (no --transform in run)
+    const double c = std::cos(grid->origin.yaw), s = std::sin(grid->origin.yaw);
+    const double dx = p.x() - grid->origin.x, dy = p.y() - grid->origin.y;
+    const double gx = (c * dx + s * dy) / grid->resolution,
+                 gy = (-s * dx + c * dy) / grid->resolution;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < grid->width && gy < grid->height)) return false;
+    return grid->at(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy)) > occupied;
+  };
+  return {std::move(m).value(), solid};
+}
+
 }  // namespace
 
 WorldOptions parseWorldOptions(CliArgs& a, bool require_seed) {
@@ -46,7 +90,8 @@ WorldOptions parseWorldOptions(CliArgs& a, bool require_seed) {
   w.unknown_is_wall = a.flag("--unknown-is-wall");
   const int sources = !w.scenario.empty() + !w.map_yaml.empty() + !w.walls_file.empty();
   if (sources != 1) throw CliError("give exactly one of --scenario NAME, --map FILE.yaml, --walls FILE");
-  w.agents = static_cast<int>(a.integer("--agents", 4, 1, 16));
+  const auto agents = a.integer("--agents", 1, 16);
+  w.agents = agents ? static_cast<int>(*agents) : 4;
   w.config.pedestrians = static_cast<int>(a.integer("--pedestrians", 30, 0, 10000));
   const auto strategy = planner::parseStrategy(a.text("--strategy", "lazy-eager"));
   if (!strategy) throw CliError("--strategy: " + strategy.error().message);
@@ -65,6 +110,17 @@ WorldOptions parseWorldOptions(CliArgs& a, bool require_seed) {
   w.starts = pointList(a, "--start");
   w.goals = pointList(a, "--goal");
   if (w.starts.size() != w.goals.size()) throw CliError("--start and --goal must list as many points");
+  if (!w.starts.empty()) {  // one agent per start/goal pair
+    if (agents && *agents != static_cast<long long>(w.starts.size())) {
+      throw CliError("--agents " + std::to_string(*agents) + " but --start/--goal list " +
+                     std::to_string(w.starts.size()) +
+                     " agents (give one start and goal per agent)");
+    }
+    if (w.starts.size() > 16) throw CliError("--start/--goal: at most 16 agents");
+    w.agents = static_cast<int>(w.starts.size());
+    refuseOverlaps(w.starts, "--start", w.config.robot_radius);
+    refuseOverlaps(w.goals, "--goal", w.config.robot_radius);
+  }
   if (auto it = a.integer("--iterations", 10, 10'000'000)) w.iterations = static_cast<int>(*it);
   const std::string king = a.text("--king", "on");
   if (king != "on" && king != "off") throw CliError("--king expects on or off, got '" + king + "'");
@@ -83,30 +139,25 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   }
   core::WallMap walls(core::Box{});
   std::string name;
+  sim::SolidFn solid;
   if (!w.walls_file.empty()) {
     auto m = core::loadWallsFile(w.walls_file);
     if (!m) throw CliError(m.error().message);
     walls = std::move(m).value();
     name = w.walls_file;
   } else {
-    auto loaded = mapping::loadMap(w.map_yaml);
-    if (!loaded) throw CliError(loaded.error().message);
-    mapping::ExtractParams ep;
-    ep.unknown_is_wall = w.unknown_is_wall;
-    auto extracted = mapping::extractWalls(loaded->grid, ep);
-    if (!extracted) throw CliError(w.map_yaml + ": " + extracted.error().message);
-    auto m = mapping::toWallMap(*extracted);
-    if (!m) throw CliError(w.map_yaml + ": " + m.error().message);
-    walls = std::move(m).value();
+    MapWorld m = mapWorld(w);
+    walls = std::move(m.walls);
+    solid = std::move(m.solid);
     name = w.map_yaml;
   }
-  // Start/goal pairs must be connected for the planner, whose clearance is
-  // the radius plus the planning margin; 0.1 m more covers the coarse
-  // (0.25 m) flood fill. Found on the Intel map: a goal behind a 1.05 m gap
-  // passed a radius-only check and the planner could never reach it.
-  const double r_connect = r + w.config.planning_margin + 0.1;
-  auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals, r_connect,
-                                w.iterations);
+  // Start/goal pairs must be connected for the planner: the flood fill uses
+  // the planner's own clearance (as `pecman-sim plan` does) and never joins
+  // two cells across a gap narrower than twice that (see FreeGrid). Found on
+  // the Intel map: a goal behind a 1.05 m gap passed a radius-only check and
+  // the planner could never reach it.
+  auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals,
+                                w.config.plannerClearance(), w.iterations, solid);
   if (!s) throw CliError(s.error().message);
   return std::move(s).value();
 }

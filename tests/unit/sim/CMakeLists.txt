@@ -1,6 +1,6 @@
 # The simulator: scenarios, the trial loop, the campaign runner.
 pecman_add_test(sim_test
-  SOURCES scenarios_test.cpp simulation_test.cpp
+  SOURCES scenarios_test.cpp simulation_test.cpp world_options_test.cpp
   DEPS pecman::sim_app
   TIMEOUT 300)
 

@@ -2,10 +2,13 @@
 // every agent arrives, perception modes behave as named, the King layer plugs in.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tools/sim/planner_cache.hpp"
 #include "tools/sim/result_json.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/sim/simulation.hpp"
+#include "tools/sim/smart_bench.hpp"
 #include "tools/sim/world_options.hpp"
 
 namespace pecman::sim {
@@ -139,6 +142,23 @@ TEST(SimulationTest, RealMapIntelEveryAgentArrivesWithoutWallCollisions) {
   EXPECT_TRUE(r.success);
   EXPECT_EQ(r.collisions, 0);
   for (const AgentResult& a : r.agents) EXPECT_TRUE(a.reached);
+}
+
+// smart-bench --dt 1e-9 ran forever (1.2e11 steps per trial): a step size
+// that gives more than 1e6 steps per trial is refused up front.
+TEST(SmartBenchConfig, StepCountIsBounded) {
+  SmartBenchConfig c;
+  EXPECT_TRUE(c.validate());
+  c.dt = 1e-9;
+  auto v = c.validate();
+  ASSERT_FALSE(v);
+  EXPECT_EQ(v.error().message.rfind("dt must be in (0, 1] s and give at most 1e6 steps", 0), 0u)
+      << v.error().message;
+  c.dt = 1.01 * c.time_limit / SmartBenchConfig::kMaxSteps;
+  EXPECT_TRUE(c.validate());
+  c.dt = 0.1;
+  c.robot_speed = std::nan("");
+  EXPECT_FALSE(c.validate());
 }
 
 }  // namespace
