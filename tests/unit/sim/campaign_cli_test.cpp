@@ -200,7 +200,7 @@ TEST_F(CampaignCliTest, AZeroByteTableIsStartedAfresh) {
 TEST_F(CampaignCliTest, ResumeKeepsOneRowPerTrialOfItsOwnPlan) {
   const fs::path d = root_ / "d", csv = d / "trials.csv";
   ASSERT_EQ(sim(oneTrial(d)).code, 0);
-  const std::string row = sortedRows(csv)[1];
+  const std::string row = sortedRows(csv).at(1);
   // Another plan is refused, naming what differs.
   for (const std::string& other : {std::string("--trials 2 --strategies swift"),
                                    std::string("--trials 1 --strategies swift --seed-base 7"),
@@ -237,9 +237,8 @@ TEST_F(CampaignCliTest, ResumeKeepsOneRowPerTrialOfItsOwnPlan) {
   // A row of another scenario is not this campaign's.
   std::string foreign = row;
   foreign.replace(0, foreign.find(','), "building");
-  std::ofstream(csv, std::ios::trunc) << sortedRows(csv)[0] << "\n"
-                                      << row << "\n"
-                                      << foreign << "\n";
+  const std::string header = sortedRows(csv).at(0);
+  std::ofstream(csv, std::ios::trunc) << header << "\n" << row << "\n" << foreign << "\n";
   SimRun alien = sim(oneTrial(d, "--resume"));
   EXPECT_EQ(alien.code, 2) << alien.output;
   EXPECT_NE(alien.output.find(csv.string() +
