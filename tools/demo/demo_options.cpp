@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "central/planner/params.hpp"
 #include "tools/demo/demo_config.hpp"
 #include "tools/sim/cli_args.hpp"
 
@@ -190,6 +191,12 @@ DemoOptions parseOptions(int argc, char** argv) {
   positive("--video-fps", o.video_fps);
   positive("--frame-period", o.frame_period);
   positive("--fault-hold", o.fault_hold);
+  // Checked here, before any process starts, by the rule pecman-central
+  // applies to planning.planner.clearance when it loads the config we write.
+  planner::Params central_planner;
+  central_planner.clearance = o.clearance;
+  if (auto v = central_planner.validate(); !v)
+    throw tools::CliError("--clearance: " + v.error().message);
   if (!(o.dds_drop >= 0.0 && o.dds_drop <= 1.0)) throw tools::CliError("--dds-drop: expected a probability in [0, 1]");
   if (!(o.auto_reset_delay >= 0.0)) throw tools::CliError("--reset-delay: expected >= 0");
   for (const FaultSpec& f : o.faults) {
