@@ -66,6 +66,11 @@ if(TARGET pecman::world)
   pecman_add_fuzz_target(world_config SOURCES world_config_fuzz.cpp DEPS pecman::world)
 endif()
 
+# `pecman fuzz` itself (tools/lib/cmd-fuzz.sh) with fake fuzzers: a finding or
+# a non-zero fuzzer exit fails the command.
+add_test(NAME fuzz.cmd_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmd_fuzz_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(fuzz.cmd_fuzz PROPERTIES LABELS fuzz TIMEOUT 60)
+
 # Coverage feedback for libFuzzer: instrument the project's own libraries the
 # targets link (third-party libraries stay uninstrumented).
 if(_pecman_libfuzzer)

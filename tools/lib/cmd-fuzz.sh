@@ -14,7 +14,8 @@
 # inputs to out/fuzz/<target>/artifacts/ (copy them to tests/fuzz/regressions/
 # <target>/ with the fix), the log to out/fuzz/<target>/log.txt. Prints
 # executions, exec/s, coverage and findings per target; exit status 1 if any
-# target found something. See docs/RELIABILITY.md "Fuzzing".
+# target found something or any fuzzer exited non-zero (with or without an
+# artifact). See docs/RELIABILITY.md "Fuzzing".
 
 _fuzz_stat() {  # _fuzz_stat LOG NAME: value of libFuzzer's final "stat::NAME: V"
   sed -n "s/^stat::$2: *//p" "$1" | tail -n 1 || true
@@ -88,12 +89,20 @@ pecman_cmd() {
   done
   wait || true
   printf '%-16s %12s %8s %6s %7s %7s %9s %4s\n' target executions exec/s cov ft corpus findings rc
-  local rc=0
+  local rc=0 frc
   for n in "${names[@]}"; do
     _fuzz_report "$n"
     if [ -n "$(find "$ROOT/out/fuzz/$n/artifacts" -type f)" ]; then
       rc=1
       find "$ROOT/out/fuzz/$n/artifacts" -type f -printf 'pecman: fuzz: finding %p\n' >&2
+    fi
+    # A fuzzer that stops early without writing an artifact (killed by the OOM
+    # killer or a signal, a bad flag, a crash in libFuzzer itself) is a failure
+    # too: libFuzzer exits 0 only when -max_total_time ran out with no finding.
+    frc=$(cat "$ROOT/out/fuzz/$n/rc" 2>/dev/null || echo 'missing')
+    if [ "$frc" != 0 ]; then
+      rc=1
+      log "fuzz: $n: the fuzzer exited with status $frc (log: out/fuzz/$n/log.txt)"
     fi
   done
   return $rc
