@@ -7,6 +7,7 @@ target's input format; the output is deterministic.
 
     python3 tests/fuzz/make_corpus.py
 """
+import gzip
 import pathlib
 import shutil
 import struct
@@ -150,6 +151,25 @@ def image_corpus():
         write("map_image", name, bytes([flags]) + data)
 
 
+# --- campaign trials.csv ----------------------------------------------------
+# trials_csv input: a whole trials.csv file (header, rows), from the snapshot
+# of the last campaign in docs/campaign plus rows with every status.
+def csv_corpus():
+    lines = gzip.decompress((ROOT / "docs/campaign/trials.csv.gz").read_bytes()).decode().splitlines()
+    header, ok_rows = lines[0], lines[1:3]
+    timeout = next(l for l in lines if ",timeout," in l)
+    other = [
+        "building,7,4,swift,shared,crash,0,0,,0,0,0,0,0,0,0,0,0,0,0,worker died (signal 11)",
+        "hospital,3,2,lazy,independent,error,0,0,,0,0,0,0,0,0,0,0,0,0,0,planner: bad start",
+        "campus,9,3,eager,shared,ok,0,1e2,1.5;-0;inf,1,2,0.25,1,2,3,40,5,6,nan,-0.0,",
+    ]
+    write("trials_csv", "snapshot_rows.csv", "\n".join([header] + ok_rows + [timeout]) + "\n")
+    write("trials_csv", "every_status.csv", "\n".join([header] + other) + "\n\n")
+    write("trials_csv", "partial_last_line.csv", "\n".join([header, ok_rows[0], ok_rows[1][:40]]))
+    write("trials_csv", "header_only.csv", header + "\n")
+    write("trials_csv", "crlf.csv", "\r\n".join([header, ok_rows[0]]) + "\r\n")
+
+
 # --- DDS samples -------------------------------------------------------------
 # Mirrors tests/fuzz/byte_reader.hpp and dds_sample_builder.hpp: every
 # number() is tag 6 + int16 (value = k / 64), names use the "robot1/map" tag.
@@ -206,6 +226,7 @@ if __name__ == "__main__":
     can_corpus()
     text_corpus()
     image_corpus()
+    csv_corpus()
     dds_corpus()
     for d in sorted(OUT.iterdir()):
         print("%-16s %d files" % (d.name, len(list(d.iterdir()))))
