@@ -21,9 +21,15 @@ endif()
 add_custom_target(pecman-fuzz-all)         # the libFuzzer executables
 add_custom_target(pecman-fuzz-replay-all)  # the replay executables (CI, sanitizer builds)
 
-# pecman_add_fuzz_target(<name> SOURCES .. DEPS ..)
+# pecman_add_fuzz_target(<name> SOURCES .. DEPS .. [FLAGS ..])
+#   FLAGS: libFuzzer flags for this target (e.g. -max_len=N), written to
+#   <build>/tests/fuzz/<name>.flags, which `pecman fuzz` passes to the run.
+#   A `<base>_deep` target (the expensive properties of <base>, kept out of
+#   the fast target) shares <base>'s seeds and regression inputs, plus its own
+#   regressions/<base>_deep/ (tools/lib/cmd-fuzz.sh does the same).
 function(pecman_add_fuzz_target name)
-  cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(A "" "" "SOURCES;DEPS;FLAGS" ${ARGN})
+  string(REGEX REPLACE "_deep$" "" base ${name})
   add_library(pecman_fuzz_${name} OBJECT ${A_SOURCES})
   target_include_directories(pecman_fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(pecman_fuzz_${name} PUBLIC ${A_DEPS} PRIVATE pecman::warnings)
@@ -32,9 +38,12 @@ function(pecman_add_fuzz_target name)
   target_include_directories(pecman-fuzz-replay-${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(pecman-fuzz-replay-${name} PRIVATE pecman_fuzz_${name} pecman::warnings)
   set_target_properties(pecman-fuzz-replay-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set(_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${base})
+  if(NOT base STREQUAL name)
+    list(APPEND _regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  endif()
   add_test(NAME fuzz.${name}.replay
-           COMMAND pecman-fuzz-replay-${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
-                   --optional ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+           COMMAND pecman-fuzz-replay-${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${base} --optional ${_regressions})
   set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz TIMEOUT 300)
   add_dependencies(pecman-fuzz-replay-all pecman-fuzz-replay-${name})
 
@@ -44,15 +53,19 @@ function(pecman_add_fuzz_target name)
     target_link_libraries(pecman-fuzz-${name} PRIVATE ${A_DEPS})
     target_link_options(pecman-fuzz-${name} PRIVATE -fsanitize=fuzzer)
     add_dependencies(pecman-fuzz-all pecman-fuzz-${name})
+    list(JOIN A_FLAGS "\n" _flags)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.flags "${_flags}\n")
   endif()
 endfunction()
 
 pecman_add_fuzz_target(can_frames SOURCES can_frames_fuzz.cpp DEPS pecman::can)
 pecman_add_fuzz_target(candump SOURCES candump_fuzz.cpp DEPS pecman::can)
 pecman_add_fuzz_target(walls_text SOURCES walls_text_fuzz.cpp DEPS pecman::core)
+pecman_add_fuzz_target(walls_text_deep SOURCES walls_text_deep_fuzz.cpp DEPS pecman::core)
 if(TARGET pecman::mapping)
   pecman_add_fuzz_target(map_yaml SOURCES map_yaml_fuzz.cpp DEPS pecman::mapping)
   pecman_add_fuzz_target(map_image SOURCES map_image_fuzz.cpp DEPS pecman::mapping)
+  pecman_add_fuzz_target(map_image_deep SOURCES map_image_deep_fuzz.cpp DEPS pecman::mapping)
 endif()
 if(TARGET pecman::fleet_core)
   pecman_add_fuzz_target(fleet_config SOURCES fleet_config_fuzz.cpp DEPS pecman::fleet_core)

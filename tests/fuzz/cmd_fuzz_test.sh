@@ -5,7 +5,8 @@
 #
 #   cmd_fuzz_test.sh REPO_ROOT
 #
-# Builds a throw-away tree (build/fuzz/bin/pecman-fuzz-fake, its seed folder)
+# Builds a throw-away tree (build/fuzz/bin/pecman-fuzz-fake, its seed folder
+# and flags file)
 # in a temporary directory, sources common.sh and cmd-fuzz.sh against it and
 # runs `pecman_cmd --no-build` once per case. No compiler, no libFuzzer.
 set -euo pipefail
@@ -21,6 +22,7 @@ cat >"$tmp/build/fuzz/bin/pecman-fuzz-fake" <<'FAKE'
 #!/usr/bin/env bash
 prefix=
 for a in "$@"; do case "$a" in -artifact_prefix=*) prefix=${a#-artifact_prefix=} ;; esac; done
+echo "args: $*"
 echo "#2 DONE cov: 7 ft: 9 corp: 1/4b"
 echo "stat::number_of_executed_units: 1234"
 echo "stat::average_exec_per_sec: 617"
@@ -33,6 +35,9 @@ case "$FAKE_MODE" in
 esac
 FAKE
 chmod +x "$tmp/build/fuzz/bin/pecman-fuzz-fake"
+# The target's own flags (CMake writes them for pecman_add_fuzz_target FLAGS).
+mkdir -p "$tmp/build/fuzz/tests/fuzz"
+printf -- '-max_len=77\n-len_control=0\n' >"$tmp/build/fuzz/tests/fuzz/fake.flags"
 
 # run_case MODE WANT_RC: pecman fuzz in a subshell (die exits), with ROOT = tmp.
 failures=0
@@ -66,9 +71,13 @@ grep -q "fake: the fuzzer exited with status 1" "$tmp/out-exit1.txt" || {
   echo "FAIL: no 'exited with status 1' message for the exit1 case"
   failures=$((failures + 1))
 }
-grep -q "^fake .* 1234 .* 617 " "$tmp/out-ok.txt" || {
+grep -qE "^fake +1234 +617 +[0-9.]+ +[0-9?]+ +7 +9 " "$tmp/out-ok.txt" || {
   echo "FAIL: the summary line lacks the fake's executions and exec/s"
   sed 's/^/  | /' "$tmp/out-ok.txt"
+  failures=$((failures + 1))
+}
+grep -q -- "-max_len=77 -len_control=0 " "$tmp/out/fuzz/fake/log.txt" || {
+  echo "FAIL: the target's flags file was not passed to the fuzzer"
   failures=$((failures + 1))
 }
 [ "$failures" -eq 0 ] || exit 1

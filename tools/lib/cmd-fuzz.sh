@@ -10,12 +10,13 @@
 #   --list         print the target names and exit
 #
 # Seeds come from tests/fuzz/corpus/<target>/ and tests/fuzz/regressions/<target>/
-# (read only); what libFuzzer learns goes to out/fuzz/<target>/corpus/, crashing
-# inputs to out/fuzz/<target>/artifacts/ (copy them to tests/fuzz/regressions/
-# <target>/ with the fix), the log to out/fuzz/<target>/log.txt. Prints
-# executions, exec/s, coverage and findings per target; exit status 1 if any
-# target found something or any fuzzer exited non-zero (with or without an
-# artifact). See docs/RELIABILITY.md "Fuzzing".
+# (read only; a <base>_deep target reads <base>'s too); what libFuzzer learns
+# goes to out/fuzz/<target>/corpus/, crashing inputs to out/fuzz/<target>/artifacts/
+# (copy them to tests/fuzz/regressions/<target>/ with the fix), the log to
+# out/fuzz/<target>/log.txt. Prints executions, exec/s (per wall second), CPU
+# seconds, executions per CPU second, coverage and findings per target; exit
+# status 1 if any target found something or any fuzzer exited non-zero (with
+# or without an artifact). See docs/RELIABILITY.md "Fuzzing".
 
 _fuzz_stat() {  # _fuzz_stat LOG NAME: value of libFuzzer's final "stat::NAME: V"
   sed -n "s/^stat::$2: *//p" "$1" | tail -n 1 || true
@@ -24,30 +25,45 @@ _fuzz_stat() {  # _fuzz_stat LOG NAME: value of libFuzzer's final "stat::NAME: V
 _fuzz_run_one() {  # _fuzz_run_one NAME SECONDS
   local name=$1 secs=$2 bin="$ROOT/build/fuzz/bin/pecman-fuzz-$1" out="$ROOT/out/fuzz/$1"
   mkdir -p "$out/corpus" "$out/artifacts"
-  local seeds=("$ROOT/tests/fuzz/corpus/$name")
-  [ -d "$ROOT/tests/fuzz/regressions/$name" ] && seeds+=("$ROOT/tests/fuzz/regressions/$name")
+  # A <base>_deep target shares <base>'s seeds and regressions (tests/fuzz/CMakeLists.txt).
+  local base=${name%_deep} d
+  local seeds=("$ROOT/tests/fuzz/corpus/$base") regressions=("$base")
+  [ "$base" != "$name" ] && regressions+=("$name")
+  for d in "${regressions[@]}"; do
+    [ -d "$ROOT/tests/fuzz/regressions/$d" ] && seeds+=("$ROOT/tests/fuzz/regressions/$d")
+  done
   # -timeout: one input may take 30 s at most (a hang is a finding; legitimately
   # heavy inputs such as a 100 km x 100 km walls map take ~2 s under ASan, and
   # 10 s flagged them on the loaded 2-core host);
   # -rss_limit_mb: a run above 2 GiB is a finding (memory blow-up).
-  local rc=0
-  nice -n 10 "$bin" -max_total_time="$secs" -print_final_stats=1 -timeout=30 -rss_limit_mb=2048 \
-    -artifact_prefix="$out/artifacts/" "$out/corpus" "${seeds[@]}" >"$out/log.txt" 2>&1 || rc=$?
+  # The target's own flags (pecman_add_fuzz_target FLAGS, e.g. -max_len) come
+  # from build/fuzz/tests/fuzz/<target>.flags, one per line.
+  local rc=0 flags=() f TIMEFORMAT='%3U %3S'
+  if [ -f "$ROOT/build/fuzz/tests/fuzz/$name.flags" ]; then
+    while IFS= read -r f; do [ -n "$f" ] && flags+=("$f"); done <"$ROOT/build/fuzz/tests/fuzz/$name.flags"
+  fi
+  # CPU seconds (user, system) go to $out/cpu: exec per CPU second is what
+  # compares across loads (libFuzzer's exec/s is per wall second).
+  { time nice -n 10 "$bin" -max_total_time="$secs" -print_final_stats=1 -timeout=30 -rss_limit_mb=2048 \
+      "${flags[@]}" -artifact_prefix="$out/artifacts/" "$out/corpus" "${seeds[@]}" >"$out/log.txt" 2>&1 \
+      || rc=$?; } 2>"$out/cpu"
   echo "$rc" >"$out/rc"
 }
 
 _fuzz_report() {  # _fuzz_report NAME: one summary line
   local name=$1 out="$ROOT/out/fuzz/$1" log="$ROOT/out/fuzz/$1/log.txt"
-  local execs rate cov ft corp findings rc
+  local execs rate cov ft corp findings rc cpu per_cpu
   execs=$(_fuzz_stat "$log" number_of_executed_units)
   rate=$(_fuzz_stat "$log" average_exec_per_sec)
+  cpu=$(awk 'NF == 2 && $1 ~ /^[0-9.]+$/ { printf "%.1f", $1 + $2 }' "$out/cpu" 2>/dev/null || true)
+  per_cpu=$(awk -v e="${execs:-0}" -v c="${cpu:-0}" 'BEGIN { if (c > 0 && e > 0) printf "%d", e / c }')
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2 || true)
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2 || true)
   corp=$(find "$out/corpus" -type f | wc -l)
   findings=$(find "$out/artifacts" -type f | wc -l)
   rc=$(cat "$out/rc" 2>/dev/null || echo '?')
-  printf '%-16s %12s %8s %6s %7s %7s %9s %4s\n' "$name" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" \
-    "$corp" "$findings" "$rc"
+  printf '%-16s %12s %8s %8s %10s %6s %7s %7s %9s %4s\n' "$name" "${execs:-?}" "${rate:-?}" "${cpu:-?}" \
+    "${per_cpu:-?}" "${cov:-?}" "${ft:-?}" "$corp" "$findings" "$rc"
 }
 
 pecman_cmd() {
@@ -88,7 +104,8 @@ pecman_cmd() {
     if [ $running -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
   done
   wait || true
-  printf '%-16s %12s %8s %6s %7s %7s %9s %4s\n' target executions exec/s cov ft corpus findings rc
+  printf '%-16s %12s %8s %8s %10s %6s %7s %7s %9s %4s\n' target executions exec/s 'cpu s' exec/cpu-s cov ft \
+    corpus findings rc
   local rc=0 frc
   for n in "${names[@]}"; do
     _fuzz_report "$n"
