@@ -52,7 +52,9 @@ follower:                 # regulated pure pursuit (onboard/core/path_follower.h
 
 supervisor:               # e-stop sources and timeouts (docs/CAN.md "E-stop reasons")
   plan_timeout: 1.0       # [s] only while following (FOLLOW/KING)
-  central_timeout: 0.15   # [s] /central/heartbeat
+  central_timeout: 0.15   # [s] /central/heartbeat age at which the wheels are at zero
+  central_stop_ramp: 0.05 # [s] controlled stop (no latch) ramps to zero over this, before central_timeout
+  central_grace: 1.0      # [s] a heartbeat older than this latches the e-stop (docs/ONBOARD.md "Link loss")
   pose_timeout: 0.5       # [s] /<robot>/tracked_pose
   motor_timeout: 0.35     # [s] motor-controller heartbeat
   enabled: [all]          # or a list: plan_stale, central_lost, pose_stale, obstacle_in_zone,

@@ -1,5 +1,6 @@
 #include "onboard/app/config.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -152,6 +153,17 @@ void readSupervisor(YamlSection& root, OnboardConfig& c) {
   SupervisorParams& p = c.control.supervisor;
   p.plan_timeout = s.number("plan_timeout", 1.0, 0.01, 60.0, "s");
   p.central_timeout = s.number("central_timeout", 0.150, 0.01, 60.0, "s");
+  // Defaults follow a custom central_timeout; explicit values are checked.
+  const double def_ramp = std::min(p.central_stop_ramp, p.central_timeout / 3.0);
+  p.central_stop_ramp = s.number("central_stop_ramp", def_ramp, 0.0, 60.0, "s");
+  if (p.central_stop_ramp >= p.central_timeout) {
+    s.fail("central_stop_ramp", "expected < supervisor.central_timeout");
+  }
+  const double def_grace = std::max(p.central_grace, p.central_timeout);
+  p.central_grace = s.number("central_grace", def_grace, 0.01, 600.0, "s");
+  if (p.central_grace < p.central_timeout) {
+    s.fail("central_grace", "expected >= supervisor.central_timeout");
+  }
   p.pose_timeout = s.number("pose_timeout", 0.5, 0.01, 60.0, "s");
   p.motor_timeout = s.number("motor_timeout", p.motor_timeout, 0.01, 60.0, "s");
   p.enabled = readEnabled(s);
@@ -358,7 +370,9 @@ std::string describe(const OnboardConfig& c) {
     << "  can " << c.can_bus << " profile " << can::toString(p.motor.profile)
     << ", wheels r=" << p.drive.wheel_radius << " m track=" << p.drive.track_width << " m\n"
     << "  control " << p.rate_hz << " Hz, timeouts plan " << p.supervisor.plan_timeout
-    << " s central " << p.supervisor.central_timeout << " s pose " << p.supervisor.pose_timeout
+    << " s central " << p.supervisor.central_timeout << " s (ramp "
+    << p.supervisor.central_stop_ramp << " s, latch after " << p.supervisor.central_grace
+    << " s) pose " << p.supervisor.pose_timeout
     << " s motor " << p.supervisor.motor_timeout << " s, e-stop sources 0x" << std::hex
     << p.supervisor.enabled << std::dec << ", reset after " << c.reset_clear_time << " s clear\n"
     << "  speed " << p.limiter.max_v << " m/s (follower " << p.follower.desired_speed

@@ -96,8 +96,8 @@ core::Result<void> ControlLoop::run() {
         next_tick += missed * period_;
       }
       watchdog(now);
-    } else if (!core_.last().estop.active && core_.pendingReasons(now) != 0) {
-      step(now, false);  // an e-stop between ticks: zero velocity now
+    } else if (core_.wantsEventStep(now)) {
+      step(now, false);  // an e-stop or a harder stop between ticks: act now
     }
     wake = std::min(next_tick, core_.nextDeadline(now) + kDeadlineMargin);
   }
@@ -154,7 +154,9 @@ void ControlLoop::drain(double now) {
 void ControlLoop::handleReset(double now) {
   if (!reset_pending_) return;
   const EStopState& st = core_.last().estop;
-  const std::uint32_t current = st.current & ~static_cast<std::uint32_t>(kReasonMotorFault);
+  // Non-latching stops (late heartbeat, occupied zone) count as not clear.
+  const std::uint32_t current =
+      (st.current | st.stopping) & ~static_cast<std::uint32_t>(kReasonMotorFault);
   if (!st.latched) {
     snap_.reset = ResetResult::kNotLatched;
     reset_pending_ = false;
@@ -197,7 +199,7 @@ double ControlLoop::triggerTime(std::uint32_t reason, double tick) const {
   };
   switch (reason) {
     case kReasonPlanStale: return due(in.plan_t, sp.plan_timeout);
-    case kReasonCentralLost: return due(in.central_t, sp.central_timeout);
+    case kReasonCentralLost: return due(in.central_t, sp.central_grace);
     case kReasonPoseStale: return due(in.pose_t, sp.pose_timeout);
     case kReasonMotorLost: return due(in.motor_t, sp.motor_timeout);
     case kReasonExternal: {  // arrival of the topic sample or CAN frame that asserted
@@ -220,7 +222,7 @@ void ControlLoop::afterStep(double now, double sent) {
     snap_.last_estop_latency = lat;
   }
   prev_latched_ = st.latched;
-  if ((st.current & ~static_cast<std::uint32_t>(kReasonMotorFault)) == 0) {
+  if (((st.current | st.stopping) & ~static_cast<std::uint32_t>(kReasonMotorFault)) == 0) {
     if (!std::isfinite(clear_since_)) clear_since_ = now;
   } else {
     clear_since_ = kNever;

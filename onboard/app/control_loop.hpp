@@ -9,8 +9,9 @@
 // (CAN frames, plan, pose, coord, scan, obstacles, heartbeat, /estop
 // events, reset requests). A periodic tick always steps and sends its
 // frames; between ticks the loop steps only when the inputs would trip an
-// e-stop that is not active yet (event step: the zero-velocity frames go
-// out at once). Missed ticks are skipped and counted (overruns), never
+// e-stop that is not active yet, start a controlled stop, or bring its
+// scale to zero (ControlCore::wantsEventStep; event step: the frames go out
+// at once). Missed ticks are skipped and counted (overruns), never
 // caught up in a burst.
 //
 // Reset (documented in docs/ONBOARD.md): a request (/<robot>/estop false,

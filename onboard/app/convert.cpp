@@ -163,8 +163,10 @@ EstopStateMsg::EstopStateMsg(std::string_view frame) {
 const msg::idl::EstopState& EstopStateMsg::fill(const EStopState& st, msg::RosTime stamp) {
   s_->header.stamp.sec = stamp.sec;
   s_->header.stamp.nanosec = stamp.nanosec;
-  s_->active = st.active;
-  s_->reasons = st.reasons & kReasonAll;
+  // A controlled, non-latching stop (stopping) is published as active and
+  // unlatched, like "waiting for inputs": the robot is (coming to) a stop.
+  s_->active = st.active || st.stopping != 0;
+  s_->reasons = (st.reasons | st.stopping) & kReasonAll;
   const std::size_t n = std::min(kTextCapacity, ::strnlen(st.text.data(), st.text.size()));
   std::memcpy(s_->reason, st.text.data(), n);
   s_->reason[n] = '\0';

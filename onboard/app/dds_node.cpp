@@ -36,9 +36,14 @@ core::Result<void> makeWriter(std::optional<dds::Writer<T>>& out, const dds::Par
 }
 
 std::uint8_t heartbeatState(const EStopState& s) {
-  if (!s.active) return 0;   // STATE_OK
-  if (s.latched) return 2;   // STATE_ESTOP
-  return 1;                  // STATE_DEGRADED: waiting for inputs
+  if (!s.active && s.stopping == 0) return 0;  // STATE_OK
+  if (s.latched) return 2;                     // STATE_ESTOP
+  return 1;  // STATE_DEGRADED: waiting for inputs, or a non-latching stop
+}
+
+bool estopChanged(const EStopState& e, const EStopState& p) {
+  return e.active != p.active || e.latched != p.latched || e.reasons != p.reasons ||
+         e.stopping != p.stopping;
 }
 
 }  // namespace
@@ -156,7 +161,7 @@ void DdsNode::publish(double now, bool final_beat) {
   const EStopState& e = s.estop;
   if (fresh || !published_once_) {
     const EStopState& p = last_.estop;
-    if (!published_once_ || e.active != p.active || e.latched != p.latched || e.reasons != p.reasons) {
+    if (!published_once_ || estopChanged(e, p)) {
       if (auto w = estop_state_->write(estop_msg_.fill(e, realtimeStamp())); !w) {
         log_.warn("%s: %s", c_.topic("estop_state").c_str(), w.error().message.c_str());
       }
@@ -190,7 +195,7 @@ void DdsNode::logMalformedEStop(const StatusSnapshot& s) {
 void DdsNode::logStatus(const StatusSnapshot& s) {
   const EStopState& e = s.estop;
   const EStopState& p = last_.estop;
-  if (e.active != p.active || e.latched != p.latched || e.reasons != p.reasons) {
+  if (estopChanged(e, p)) {
     if (e.latched) {
       log_.warn("E-STOP: %s; zero-velocity frames went out %.3f ms after the trigger",
                 e.text.data(), s.last_estop_latency * 1e3);

@@ -92,10 +92,23 @@ double ControlCore::nextDeadline(double t) const {
     if (enabled && std::isfinite(stamp) && d >= t) next = std::min(next, d);
   };
   consider(in.plan_required && (sp.enabled & kReasonPlanStale), in.plan_t, sp.plan_timeout);
-  consider((sp.enabled & kReasonCentralLost) != 0, in.central_t, sp.central_timeout);
+  const bool central = (sp.enabled & kReasonCentralLost) != 0;
+  consider(central, in.central_t, sp.central_timeout - sp.central_stop_ramp);  // stop begins
+  consider(central, in.central_t, sp.central_timeout);                         // zero
+  consider(central, in.central_t, sp.central_grace);                           // latch
   consider((sp.enabled & kReasonPoseStale) != 0, in.pose_t, sp.pose_timeout);
   consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_timeout);
   return next;
+}
+
+bool ControlCore::wantsEventStep(double t) const {
+  const EStopState& last = out_.estop;
+  if (last.active) return false;
+  const SupervisorInputs in = inputs();
+  if (supervisor_.evaluate(t, in) != 0) return true;
+  if ((supervisor_.evaluateStops(t, in) & ~last.stopping) != 0) return true;
+  const bool moving = out_.cmd.v != 0.0 || out_.cmd.w != 0.0;
+  return moving && supervisor_.linkScale(t, in) == 0.0;
 }
 
 std::uint32_t ControlCore::requestReset(double t) {
@@ -110,6 +123,30 @@ std::uint32_t ControlCore::requestReset(double t) {
   return blocking;
 }
 
+// The wheel command of this tick from the follower's output and the
+// supervisor state (prev: last tick's command).
+core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
+  const EStopState& st = out_.estop;
+  if (st.active) {
+    ramping_ = false;
+    limiter_.stopNow();
+    return core::Twist2{};
+  }
+  core::Twist2 c;
+  if ((st.stopping & kReasonCentralLost) != 0) {
+    if (!ramping_) {  // the controlled stop begins: ramp from what the wheels do now
+      ramping_ = true;
+      ramp_from_ = prev;
+    }
+    c = core::Twist2{ramp_from_.v * st.link_scale, ramp_from_.w * st.link_scale};
+    limiter_.setCurrent(c);
+  } else {
+    ramping_ = false;
+    c = limiter_.step(out_.follow.cmd, dt);
+  }
+  return c;
+}
+
 const TickOutput& ControlCore::step(double t) {
   const double nominal = 1.0 / p_.rate_hz;
   double dt = std::isfinite(last_step_t_) ? t - last_step_t_ : nominal;
@@ -119,12 +156,7 @@ const TickOutput& ControlCore::step(double t) {
   out_.estop = supervisor_.step(t, inputs());
   external_.consume();  // the supervisor has seen every assert so far
   out_.follow = follower_.step(pose_, limiter_.current().v, coord_);
-  if (out_.estop.active) {
-    limiter_.stopNow();
-    out_.cmd = core::Twist2{};
-  } else {
-    out_.cmd = limiter_.step(out_.follow.cmd, dt);
-  }
+  out_.cmd = command(out_.cmd, dt);
   out_.wheels = toWheels(out_.cmd, p_.drive);
   // frames_[0, pending_) may hold reset frames queued by requestReset().
   std::size_t n = pending_;

@@ -15,6 +15,12 @@
 // profile the highest-priority EStop frame comes first). External e-stops
 // (setExternalEStop, native EStop frames from other nodes) are edge-latched
 // (ExternalEStop): an assert is seen by the next step() whatever follows it.
+//
+// Controlled stop (supervisor "stopping", central heartbeat late): no EStop
+// frame, no latch; the command is the one of the tick before the stop began,
+// scaled by the supervisor's link_scale (1 -> 0 over central_stop_ramp,
+// along the same arc), and the limiter is kept at that value so driving
+// resumes smoothly when the heartbeat returns.
 #pragma once
 
 #include <array>
@@ -90,14 +96,19 @@ class ControlCore {
   /// e-stop and step at once). O(1), no allocation, changes nothing.
   SupervisorInputs supervisorInputs() const { return inputs(); }
   std::uint32_t pendingReasons(double t) const { return supervisor_.evaluate(t, inputs()); }
+  /// True if a step at t (between ticks) would stop harder than the last
+  /// one: a latching reason while not active, a new non-latching stop
+  /// reason, or the central link scale reaching 0 while moving. O(1).
+  bool wantsEventStep(double t) const;
   /// Earliest time after which a source that is fresh now goes stale (plan,
-  /// central heartbeat, pose, motor heartbeat; +inf if none is fresh). A
-  /// caller that wakes just after it sees the timeout at once instead of up
-  /// to one period later.
+  /// central heartbeat - its stop start, zero point and grace -, pose, motor
+  /// heartbeat; +inf if none is fresh). A caller that wakes just after it
+  /// sees the timeout at once instead of up to one period later.
   double nextDeadline(double t) const;
 
  private:
   SupervisorInputs inputs() const;
+  core::Twist2 command(const core::Twist2& prev, double dt);
 
   ControlParams p_;
   PathFollower follower_;
@@ -108,6 +119,8 @@ class ControlCore {
   core::CoordCommand coord_;
   SupervisorInputs in_;
   double last_step_t_ = kNever;
+  core::Twist2 ramp_from_;   // command when the controlled stop began
+  bool ramping_ = false;
   bool scan_in_zone_ = false;
   bool obstacle_in_zone_ = false;
   ExternalEStop external_;

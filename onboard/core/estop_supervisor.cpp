@@ -1,5 +1,6 @@
 #include "onboard/core/estop_supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -42,6 +43,7 @@ core::Result<void> SupervisorParams::validate() const {
     double v;
   } timeouts[] = {{"plan_timeout", plan_timeout},
                   {"central_timeout", central_timeout},
+                  {"central_grace", central_grace},
                   {"pose_timeout", pose_timeout},
                   {"motor_timeout", motor_timeout}};
   for (const auto& f : timeouts) {
@@ -49,6 +51,15 @@ core::Result<void> SupervisorParams::validate() const {
       return core::makeError(std::string("supervisor.") + f.name + " = " + std::to_string(f.v) +
                              ": expected a finite timeout > 0 [s]");
     }
+  }
+  if (!std::isfinite(central_stop_ramp) || central_stop_ramp < 0.0 ||
+      central_stop_ramp >= central_timeout) {
+    return core::makeError("supervisor.central_stop_ramp = " + std::to_string(central_stop_ramp) +
+                           ": expected 0 <= ramp < supervisor.central_timeout [s]");
+  }
+  if (central_grace < central_timeout) {
+    return core::makeError("supervisor.central_grace = " + std::to_string(central_grace) +
+                           ": expected >= supervisor.central_timeout [s]");
   }
   if ((enabled & ~static_cast<std::uint32_t>(kReasonAll)) != 0) {
     return core::makeError("supervisor.enabled = " + std::to_string(enabled) +
@@ -65,7 +76,7 @@ EStopSupervisor::EStopSupervisor(const SupervisorParams& p) : p_(p) {
 std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) const {
   std::uint32_t r = 0;
   if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
-  if (stale(t, in.central_t, p_.central_timeout)) r |= kReasonCentralLost;
+  if (stale(t, in.central_t, p_.central_grace)) r |= kReasonCentralLost;
   if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
   if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
   if (in.scan_in_zone) r |= kReasonScanInZone;
@@ -77,11 +88,27 @@ std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) co
   return r & p_.enabled;
 }
 
+std::uint32_t EStopSupervisor::evaluateStops(double t, const SupervisorInputs& in) const {
+  std::uint32_t r = 0;
+  if (stale(t, in.central_t, p_.central_timeout - p_.central_stop_ramp)) r |= kReasonCentralLost;
+  return r & p_.enabled;
+}
+
+double EStopSupervisor::linkScale(double t, const SupervisorInputs& in) const {
+  if ((p_.enabled & kReasonCentralLost) == 0) return 1.0;
+  if (stale(t, in.central_t, p_.central_timeout)) return 0.0;
+  if (p_.central_stop_ramp <= 0.0) return 1.0;
+  return std::clamp((p_.central_timeout - (t - in.central_t)) / p_.central_stop_ramp, 0.0, 1.0);
+}
+
 const EStopState& EStopSupervisor::step(double t, const SupervisorInputs& in) {
   const std::uint32_t now = evaluate(t, in);
   const std::uint32_t before_reasons = state_.reasons;
+  const std::uint32_t before_stopping = state_.stopping;
   const bool before_active = state_.active;
   state_.current = now;
+  state_.stopping = evaluateStops(t, in);
+  state_.link_scale = linkScale(t, in);
   if (!armed_) {
     state_.reasons = now;
     state_.active = now != 0;
@@ -95,7 +122,10 @@ const EStopState& EStopSupervisor::step(double t, const SupervisorInputs& in) {
     state_.first_reason = lowestBit(now);
     state_.since = t;
   }
-  if (state_.reasons != before_reasons || state_.active != before_active) writeText(t, in);
+  if (state_.reasons != before_reasons || state_.active != before_active ||
+      state_.stopping != before_stopping) {
+    writeText(t, in);
+  }
   return state_;
 }
 
@@ -109,6 +139,8 @@ std::uint32_t EStopSupervisor::reset(double t, const SupervisorInputs& in) {
   state_.current = 0;
   state_.first_reason = 0;
   state_.since = kNever;
+  state_.stopping = evaluateStops(t, in);
+  state_.link_scale = linkScale(t, in);
   writeText(t, in);
   return 0;
 }
@@ -116,6 +148,16 @@ std::uint32_t EStopSupervisor::reset(double t, const SupervisorInputs& in) {
 void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
   char* buf = state_.text.data();
   const std::size_t n = state_.text.size();
+  if (!state_.active && state_.stopping != 0) {
+    const std::uint32_t s = state_.stopping;
+    if (s & kReasonCentralLost) {
+      std::snprintf(buf, n, "stopping (resumes by itself): central heartbeat late (%.3f s > %.3f s); "
+                    "stops 0x%03x", t - in.central_t, p_.central_timeout - p_.central_stop_ramp, s);
+    } else {
+      std::snprintf(buf, n, "stopping (resumes by itself): %s; stops 0x%03x", reasonName(s), s);
+    }
+    return;
+  }
   if (!state_.active) {
     std::snprintf(buf, n, "ok");
     return;
@@ -129,7 +171,7 @@ void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
   double age = -1.0, limit = -1.0;
   switch (state_.first_reason) {
     case kReasonPlanStale: age = t - in.plan_t; limit = p_.plan_timeout; break;
-    case kReasonCentralLost: age = t - in.central_t; limit = p_.central_timeout; break;
+    case kReasonCentralLost: age = t - in.central_t; limit = p_.central_grace; break;
     case kReasonPoseStale: age = t - in.pose_t; limit = p_.pose_timeout; break;
     case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_timeout; break;
     default: break;

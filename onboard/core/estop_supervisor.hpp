@@ -10,10 +10,19 @@
 // Start-up: until every enabled source has been seen healthy once, the
 // output is active with the missing reasons but NOT latched ("waiting for
 // inputs"); the first fully healthy tick arms the latch. After that any
-// reason latches.
+// latching reason latches.
 //
 // What the caller must do on active: command zero velocity in the very next
 // CAN frame (MotorLink does this) and bypass smoothing (VelocityLimiter::stopNow).
+//
+// Controlled, non-latching stops (EStopState::stopping; docs/ONBOARD.md
+// "Link loss"): the central heartbeat is graded. Age <= central_timeout -
+// central_stop_ramp: fine. Older: a controlled stop; link_scale falls
+// linearly from 1 to 0 over central_stop_ramp, so the wheels are commanded
+// zero once the age reaches central_timeout. It ends by itself when a fresh
+// heartbeat arrives. Only a heartbeat older than central_grace is the
+// latching reason kReasonCentralLost. The caller scales its command by
+// link_scale while the stop lasts (ControlCore does).
 #pragma once
 
 #include <array>
@@ -46,9 +55,14 @@ const char* reasonName(std::uint32_t reasons);
 /// "Never seen": use as the timestamp of a source that has not reported yet.
 inline constexpr double kNever = -std::numeric_limits<double>::infinity();
 
+/// Reasons that stop the robot without latching (EStopState::stopping).
+inline constexpr std::uint32_t kStopReasons = kReasonCentralLost;
+
 struct SupervisorParams {
   double plan_timeout = 1.0;       ///< [s]
-  double central_timeout = 0.150;  ///< [s]
+  double central_timeout = 0.150;  ///< [s] heartbeat age at which the wheels are at zero
+  double central_stop_ramp = 0.05; ///< [s] controlled stop: ramp to zero over this (0..central_timeout)
+  double central_grace = 1.0;      ///< [s] heartbeat age that latches (>= central_timeout)
   double pose_timeout = 0.25;      ///< [s]
   double motor_timeout = 0.35;     ///< [s] (heartbeats every 100 ms: 3 lost + jitter)
   std::uint32_t enabled = kReasonAll;  ///< sources that can trigger (others ignored)
@@ -79,6 +93,8 @@ struct EStopState {
   std::uint32_t current = 0;        ///< reasons present in the last tick
   std::uint32_t first_reason = 0;   ///< the single reason that tripped the latch
   double since = kNever;            ///< [s] time of the latch
+  std::uint32_t stopping = 0;       ///< non-latching stop reasons now (kStopReasons bits)
+  double link_scale = 1.0;          ///< central link: command scale 1..0 (0 = zero now)
   std::array<char, 160> text{};     ///< human-readable, NUL-terminated
 };
 
@@ -92,8 +108,12 @@ class EStopSupervisor {
   /// latched. Resetting an unlatched supervisor is a no-op success.
   std::uint32_t reset(double t, const SupervisorInputs& in);
   const EStopState& state() const { return state_; }
-  /// Reasons present for these inputs at time t (pure, O(1)).
+  /// Latching reasons present for these inputs at time t (pure, O(1)).
   std::uint32_t evaluate(double t, const SupervisorInputs& in) const;
+  /// Non-latching stop reasons for these inputs at time t (pure, O(1)).
+  std::uint32_t evaluateStops(double t, const SupervisorInputs& in) const;
+  /// Central-link command scale at t: 1 fresh, 0 at/after central_timeout.
+  double linkScale(double t, const SupervisorInputs& in) const;
 
  private:
   void writeText(double t, const SupervisorInputs& in);

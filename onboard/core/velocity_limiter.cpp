@@ -94,6 +94,11 @@ void VelocityLimiter::stopNow() {
   accel_v_ = accel_w_ = 0.0;
 }
 
+void VelocityLimiter::setCurrent(const core::Twist2& c) {
+  cmd_ = core::Twist2{finiteOr0(c.v), finiteOr0(c.w)};
+  accel_v_ = accel_w_ = 0.0;
+}
+
 WheelSpeeds toWheels(const core::Twist2& t, const DiffDriveParams& p) {
   if (!std::isfinite(t.v) || !std::isfinite(t.w)) return WheelSpeeds{};
   const double half = 0.5 * p.track_width;

@@ -42,6 +42,10 @@ class VelocityLimiter {
   /// Immediate stop: the next output is (0, 0) with zero acceleration
   /// (the e-stop path bypasses smoothing).
   void stopNow();
+  /// Sets the smoothed command to `c` with zero acceleration (a caller that
+  /// overrides the output, e.g. a controlled stop, keeps the limiter in step:
+  /// it ramps up from `c` afterwards). Non-finite components become 0.
+  void setCurrent(const core::Twist2& c);
   const core::Twist2& current() const { return cmd_; }
   const LimiterParams& params() const { return p_; }
 

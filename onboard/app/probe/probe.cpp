@@ -53,6 +53,7 @@ struct Trip {
   std::function<double()> deadline_ref;  // when the e-stop becomes due (probe clock)
   double timeout;          // configured timeout added to deadline_ref
   std::function<void()> restore;  // brings the source back
+  double hold = 0.0;       // keep the source away until deadline_ref + hold (latching point)
 };
 
 // Trigger, check zero frames by the deadline, latched after recovery, reset.
@@ -77,6 +78,9 @@ void tripLatchReset(Probe& p, const Trip& tr) {
   if (!p.runUntil([&] { return p.estop.valid && p.estop.active && (p.estop.reasons & tr.reason); }, 1.0 + p.opt.slack)) {
     p.fail(std::string(tr.name) + fmt(": estop_state does not report reason bit 0x%03x", tr.reason) +
            " (got '" + p.estop.text + "')");
+  }
+  if (tr.hold > 0.0) {  // a graded source: latched only once hold has passed
+    p.runFor(std::max(0.0, tr.deadline_ref() + tr.hold - p.now()) + p.opt.slack);
   }
   tr.restore();
   p.runFor(1.0);  // the source is healthy again: the e-stop must stay latched
@@ -263,6 +267,39 @@ void latency(Probe& p) {
          fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", q(0.5) * 1e3, q(0.99) * 1e3, lat.back() * 1e3));
 }
 
+// Graded link loss: a heartbeat gap shorter than central_grace brings the
+// wheels to zero by central_timeout, sends no EStop frame, and the robot
+// drives again by itself when heartbeats return (no reset).
+void centralGap(Probe& p) {
+  const SupervisorParams& sp = p.cfg.control.supervisor;
+  const std::size_t m = p.mark();
+  p.send_hb = false;
+  const double gap = std::min(sp.central_timeout + 0.25, 0.5 * (sp.central_timeout + sp.central_grace));
+  p.runFor(gap);
+  const double due = p.last_hb_sent + sp.central_timeout;
+  const std::size_t z = p.firstZeroSince(m);
+  if (z >= p.commands.size()) {
+    p.send_hb = true;
+    return p.fail(fmt("central_gap: no zero-velocity frame during a %.0f ms gap", gap * 1e3));
+  }
+  const double lat = p.commands[z].t - due;
+  p.metric("central_gap_zero_after_deadline_s", lat);
+  p.note(fmt("central_gap: zero-velocity frame %.3f ms after last heartbeat + central_timeout", lat * 1e3));
+  if (lat > p.opt.slack) p.fail(fmt("central_gap: zero velocity %.1f ms after its deadline (slack %.0f ms)", lat * 1e3, p.opt.slack * 1e3));
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    if (p.commands[i].estop_frame) {
+      p.fail("central_gap: an EStop frame during a short gap (must be a controlled, non-latching stop)");
+      break;
+    }
+  }
+  p.send_hb = true;
+  const double t_back = p.now();
+  if (!p.runUntil([&] { return p.moving(0.2); }, 3.0 + p.opt.slack)) {
+    return p.fail("central_gap: did not drive again after heartbeats returned (no reset sent); estop_state '" + p.estop.text + "'");
+  }
+  p.metric("central_gap_resume_s", p.now() - t_back);
+}
+
 void runScenario(Probe& p, const std::string& name) {
   const SupervisorParams& sp = p.cfg.control.supervisor;
   const auto stopAndResume = [&](bool& flag) {
@@ -276,8 +313,10 @@ void runScenario(Probe& p, const std::string& name) {
   if (!start(p)) return;
   if (name == "central-lost") {
     auto [off, on] = stopAndResume(p.send_hb);
-    return tripLatchReset(p, {kReasonCentralLost, "central_lost", off, [&] { return p.last_hb_sent; }, sp.central_timeout, on});
+    return tripLatchReset(p, {kReasonCentralLost, "central_lost", off, [&] { return p.last_hb_sent; },
+                              sp.central_timeout, on, sp.central_grace});
   }
+  if (name == "central-gap") return centralGap(p);
   if (name == "plan-stale") {
     auto [off, on] = stopAndResume(p.send_plan);
     return tripLatchReset(p, {kReasonPlanStale, "plan_stale", off, [&] { return p.last_plan_sent; }, sp.plan_timeout, on});
@@ -368,7 +407,7 @@ void runScenario(Probe& p, const std::string& name) {
 
 const std::vector<std::string>& scenarioNames() {
   static const std::vector<std::string> names = {
-      "drive-straight", "drive-curve", "odrive-startup", "central-lost", "plan-stale", "pose-stale",
+      "drive-straight", "drive-curve", "odrive-startup", "central-lost", "central-gap", "plan-stale", "pose-stale",
       "motor-lost", "motor-fault", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
   return names;
 }

@@ -166,6 +166,15 @@ TEST_F(OnboardIntegration, CentralHeartbeatLostStopsAndStaysLatched) {
   EXPECT_NE(log.find("e-stop reset: done"), std::string::npos);
 }
 
+// Graded link loss: a gap shorter than central_grace stops without a latch
+// and the robot drives again by itself.
+TEST_F(OnboardIntegration, CentralHeartbeatGapStopsAndResumesByItself) {
+  EXPECT_TRUE(run("central-gap").ok);
+  const std::string log = slurp(dir_ / "onboard.log");
+  EXPECT_NE(log.find("resumes by itself"), std::string::npos);
+  EXPECT_EQ(log.find("E-STOP"), std::string::npos);
+}
+
 TEST_F(OnboardIntegration, ExternalEStopOverDdsAndReset) { EXPECT_TRUE(run("external").ok); }
 TEST_F(OnboardIntegration, PlanStale) { EXPECT_TRUE(run("plan-stale").ok); }
 TEST_F(OnboardIntegration, PoseStale) { EXPECT_TRUE(run("pose-stale").ok); }

@@ -210,5 +210,33 @@ TEST(AppCli, ErrorsNameTheOption) {
   }
 }
 
+// Graded link loss keys (docs/ONBOARD.md "Link loss"): defaults, explicit
+// values, defaults that follow a custom central_timeout, and the errors.
+TEST(AppConfig, CentralLinkLossKeys) {
+  OnboardConfig c = parseOk("{}\n");
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_stop_ramp, 0.05);
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_grace, 1.0);
+  c = parseOk("supervisor: {central_timeout: 0.3, central_stop_ramp: 0.1, central_grace: 2.5}\n");
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_stop_ramp, 0.1);
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_grace, 2.5);
+  c = parseOk("supervisor: {central_timeout: 0.03}\n");
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_stop_ramp, 0.01);
+  c = parseOk("supervisor: {central_timeout: 5}\n");
+  EXPECT_DOUBLE_EQ(c.control.supervisor.central_grace, 5.0);
+  EXPECT_TRUE(c.control.validate().ok());
+  const BadCase cases[] = {
+      {"supervisor:\n  central_stop_ramp: 0.15\n",
+       "t.yaml:2: supervisor.central_stop_ramp: expected < supervisor.central_timeout"},
+      {"supervisor:\n  central_grace: 0.1\n",
+       "t.yaml:2: supervisor.central_grace: expected >= supervisor.central_timeout"},
+      {"supervisor:\n  central_stop_ramp: -0.01\n", "supervisor.central_stop_ramp: expected a number in [0, 60] s"},
+      {"supervisor:\n  central_grace: .nan\n", "supervisor.central_grace: expected a number in [0.01, 600] s"},
+  };
+  for (const BadCase& bc : cases) {
+    const std::string e = parseError(bc.yaml);
+    EXPECT_NE(e.find(bc.want), std::string::npos) << "yaml:\n" << bc.yaml << "error: " << e;
+  }
+}
+
 }  // namespace
 }  // namespace pecman::onboard::app

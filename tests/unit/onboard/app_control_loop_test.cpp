@@ -223,19 +223,57 @@ TEST_F(ControlLoopTest, MalformedCanEStopIsCountedAndLatches) {
   EXPECT_EQ(s.last_malformed_estop.dlc, 8);
 }
 
-TEST_F(ControlLoopTest, CentralTimeoutTripsAtItsDeadlineNeverBefore) {
+// Graded link loss, short gap: the wheels reach zero by central_timeout
+// after the last heartbeat (the ramp starts no earlier than its own
+// deadline), no EStop frame, no latch, and driving resumes by itself.
+TEST_F(ControlLoopTest, CentralGapStopsByTheTimeoutAndResumes) {
+  start();
+  feedFor(0.6);
+  const SupervisorParams& sp = cfg_.control.supervisor;
+  const double last_hb = ch_.central_t.load();
+  const std::size_t mark = bus_.count();
+  feedFor(0.4, /*heartbeat=*/false);
+  std::size_t z = bus_.count(), slow = bus_.count();
+  double cruise = -1.0;  // the first wheel command of the gap
+  for (std::size_t i = mark; i < bus_.count() && z == bus_.count(); ++i) {
+    const auto w = native::decodeWheelCommand(bus_.at(i).f);
+    if (!w) continue;
+    if (cruise < 0.0) cruise = w->left;
+    if (slow == bus_.count() && w->left < 0.99 * cruise) slow = i;
+    if (w->left == 0.0 && w->right == 0.0) z = i;
+  }
+  ASSERT_GT(cruise, 1.0) << "not driving when the gap began";
+  ASSERT_LT(slow, bus_.count());
+  ASSERT_LT(z, bus_.count()) << "no zero wheel command during the gap";
+  EXPECT_GE(bus_.at(slow).t, last_hb + sp.central_timeout - sp.central_stop_ramp) << "slowed down early";
+  EXPECT_EQ(firstEStop(mark), bus_.count()) << "a short gap must not send an EStop frame";
+  const double zero_after = bus_.at(z).t - last_hb;
+  std::printf("central gap: first zero wheel command %.3f ms after the last heartbeat "
+              "(bound %.0f ms), slowing from %.3f ms\n",
+              zero_after * 1e3, sp.central_timeout * 1e3, (bus_.at(slow).t - last_hb) * 1e3);
+  EXPECT_LE(zero_after, sp.central_timeout + 0.005);  // + wake-up slack on a loaded host
+  EXPECT_FALSE(status().estop.latched);
+  // Heartbeats back: drives again, no reset.
+  const std::size_t after = bus_.count();
+  feedFor(0.8);
+  EXPECT_GT(forwardCommands(after), 5u);
+  EXPECT_FALSE(status().estop.active) << status().estop.text.data();
+}
+
+// A loss longer than central_grace latches, never before the grace ends.
+TEST_F(ControlLoopTest, CentralLossBeyondGraceLatchesAtItsDeadline) {
   start();
   feedFor(0.6);
   const double last_hb = ch_.central_t.load();
   const std::size_t mark = bus_.count();
-  feedFor(0.5, /*heartbeat=*/false);
+  feedFor(cfg_.control.supervisor.central_grace + 0.3, /*heartbeat=*/false);
   const std::size_t e = firstEStop(mark);
   ASSERT_LT(e, bus_.count());
-  const double due = last_hb + cfg_.control.supervisor.central_timeout;
-  EXPECT_GE(bus_.at(e).t, due) << "e-stop before the timeout expired";
+  const double due = last_hb + cfg_.control.supervisor.central_grace;
+  EXPECT_GE(bus_.at(e).t, due) << "latched before the grace expired";
   const StatusSnapshot s = status();
   EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonCentralLost));
-  std::printf("central timeout -> EStop frame %.3f ms after the deadline\n", (bus_.at(e).t - due) * 1e3);
+  std::printf("central lost -> EStop frame %.3f ms after the grace deadline\n", (bus_.at(e).t - due) * 1e3);
   // Heartbeats back: still latched, no velocity.
   const std::size_t after = bus_.count();
   feedFor(0.6);

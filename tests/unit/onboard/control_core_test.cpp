@@ -54,30 +54,75 @@ TEST_F(ControlCoreTest, DrivesWhenHealthy) {
   EXPECT_EQ(cmd->mode, 1);
 }
 
-TEST_F(ControlCoreTest, EStopZeroesTheVeryNextFrame) {
+// Graded link loss: a short heartbeat gap ramps the command to zero by
+// central_timeout along the same arc, with no EStop frame and no latch, and
+// driving resumes by itself when heartbeats return.
+TEST_F(ControlCoreTest, CentralGapIsAControlledStopThatResumes) {
   startFollowing();
-  ASSERT_GT(core_.last().cmd.v, 0.3);
-  // Central heartbeat stops; 160 ms later the next tick must command zero.
-  const double t_last = t_;
-  for (double t = t_last + 0.02; t < t_last + 0.2; t += 0.02) {
+  const double v0 = core_.last().cmd.v;
+  ASSERT_GT(v0, 0.3);
+  const SupervisorParams& sp = params().supervisor;
+  const double t_last = t_;  // last heartbeat
+  double prev_v = v0;
+  for (double t = t_last + 0.01; t < t_last + 0.4; t += 0.01) {
     core_.onPose(t, pose_);
     core_.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
                                                          native::FaultCode::kNone, 0, 0}));
     const TickOutput& out = core_.step(t);
-    if (t - t_last > 0.150 + 1e-9) {
-      ASSERT_TRUE(out.estop.active);
+    EXPECT_FALSE(out.estop.active) << t;
+    EXPECT_FALSE(out.estop.latched) << t;
+    for (const can::CanFrame& f : out.frames) EXPECT_FALSE(native::decodeEStop(f)) << t;
+    EXPECT_LE(out.cmd.v, prev_v + 1e-12) << t;  // never speeds up during the gap
+    prev_v = out.cmd.v;
+    if (t - t_last >= sp.central_timeout) {
+      EXPECT_EQ(out.cmd.v, 0.0) << t;
+      EXPECT_EQ(out.wheels.left, 0.0) << t;
+      EXPECT_EQ(out.wheels.right, 0.0) << t;
+    } else if (t - t_last <= sp.central_timeout - sp.central_stop_ramp) {
+      EXPECT_GT(out.cmd.v, 0.3) << t;
+    }
+  }
+  // Heartbeats back: drives again with no reset, smoothly (limiter ramp).
+  double t = t_last + 0.4;
+  std::vector<core::Vec2> path;
+  for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
+  for (int i = 0; i < 50; ++i, t += 0.02) {
+    (void)core_.onPlan(t, path);
+    feed(t);
+    const TickOutput& out = core_.step(t);
+    EXPECT_FALSE(out.estop.active);
+    EXPECT_LE(out.cmd.v, 0.8 * 0.02 * (i + 1) + 1e-9) << i;  // max_accel from zero
+  }
+  EXPECT_GT(core_.last().cmd.v, 0.3);
+}
+
+// A loss longer than central_grace latches: EStop frame first, needs a reset.
+TEST_F(ControlCoreTest, CentralLossBeyondGraceLatches) {
+  startFollowing();
+  const SupervisorParams& sp = params().supervisor;
+  const double t_last = t_;
+  bool latched = false;
+  const std::vector<core::Vec2> path{{0, 0}, {50, 0}};
+  for (double t = t_last + 0.015; t < t_last + sp.central_grace + 0.1; t += 0.02) {  // off-grid
+    (void)core_.onPlan(t, path);
+    core_.onPose(t, pose_);
+    core_.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
+                                                         native::FaultCode::kNone, 0, 0}));
+    const TickOutput& out = core_.step(t);
+    if (t - t_last > sp.central_grace) {
+      ASSERT_TRUE(out.estop.latched) << t;
       EXPECT_EQ(out.estop.first_reason, kReasonCentralLost);
       ASSERT_GE(out.frames.size(), 2u);
       EXPECT_TRUE(native::decodeEStop(out.frames[0])->active);
       EXPECT_EQ(native::decodeWheelCommand(out.frames[1])->left, 0.0);
-      EXPECT_EQ(out.cmd.v, 0.0);
+      latched = true;
       break;
     }
-    EXPECT_FALSE(out.estop.active) << t;
+    EXPECT_FALSE(out.estop.latched) << t;
   }
-  EXPECT_TRUE(core_.last().estop.active);
+  ASSERT_TRUE(latched);
   // Resume heartbeat: still latched until reset.
-  const double t2 = t_last + 0.3;
+  const double t2 = t_last + 1.3;
   feed(t2);
   core_.onPlan(t2, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
   EXPECT_TRUE(core_.step(t2).estop.active);
@@ -88,6 +133,19 @@ TEST_F(ControlCoreTest, EStopZeroesTheVeryNextFrame) {
   const auto release = native::decodeEStop(out.frames[0]);  // reset frames go first
   ASSERT_TRUE(release.has_value());
   EXPECT_FALSE(release->active);
+}
+
+// The loop wakes for the stop start, the zero point and the grace deadline.
+TEST_F(ControlCoreTest, NextDeadlineCoversTheGradedCentralTimeline) {
+  startFollowing();
+  const SupervisorParams& sp = params().supervisor;
+  // Other sources fresh far ahead; the central heartbeat is the earliest.
+  const double t = t_ + 0.001;
+  const double stop = t_ + sp.central_timeout - sp.central_stop_ramp;
+  EXPECT_NEAR(core_.nextDeadline(t), stop, 1e-9);
+  EXPECT_NEAR(core_.nextDeadline(stop + 1e-6), t_ + sp.central_timeout, 1e-9);
+  EXPECT_FALSE(core_.wantsEventStep(stop - 1e-6));
+  EXPECT_TRUE(core_.wantsEventStep(stop + 1e-6));  // a new stop reason
 }
 
 TEST_F(ControlCoreTest, ExternalEStopFrameFromAnotherNode) {

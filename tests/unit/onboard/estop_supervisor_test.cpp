@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -44,7 +45,7 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
   const SourceCase cases[] = {
       {"plan", kReasonPlanStale, [&](auto& in, double t) { in.plan_t = t - p.plan_timeout - 0.01; }},
       {"central", kReasonCentralLost,
-       [&](auto& in, double t) { in.central_t = t - p.central_timeout - 0.001; }},
+       [&](auto& in, double t) { in.central_t = t - p.central_grace - 0.001; }},
       {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_timeout - 0.01; }},
       {"obstacle", kReasonObstacleInZone, [](auto& in, double) { in.obstacle_in_zone = true; }},
       {"scan", kReasonScanInZone, [](auto& in, double) { in.scan_in_zone = true; }},
@@ -83,17 +84,65 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
   EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll));
 }
 
-TEST(EStopSupervisor, CentralHeartbeatDefaultIs150ms) {
+// Graded link loss (issue 21 item 4), defaults: age < 0.10 s fine; a
+// controlled, non-latching stop whose scale falls to 0 at 0.15 s; latched
+// only beyond central_grace (1 s); a fresh heartbeat ends the stop.
+TEST(EStopSupervisor, CentralHeartbeatIsGraded) {
+  const SupervisorParams p;
+  ASSERT_DOUBLE_EQ(p.central_timeout, 0.15);
+  ASSERT_DOUBLE_EQ(p.central_stop_ramp, 0.05);
+  ASSERT_DOUBLE_EQ(p.central_grace, 1.0);
+  EStopSupervisor s = armed(p);
+  const auto at = [&](double t) {
+    SupervisorInputs in = healthy(t);
+    in.central_t = 0.0;
+    return s.step(t, in);
+  };
+  EStopState st = at(0.099);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, 0u);
+  EXPECT_DOUBLE_EQ(st.link_scale, 1.0);
+  st = at(0.125);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonCentralLost));
+  EXPECT_NEAR(st.link_scale, 0.5, 1e-9);
+  EXPECT_NE(std::string(st.text.data()).find("resumes by itself"), std::string::npos) << st.text.data();
+  st = at(0.15);
+  EXPECT_DOUBLE_EQ(st.link_scale, 0.0);  // zero at central_timeout
+  st = at(0.999);
+  EXPECT_FALSE(st.active);
+  EXPECT_FALSE(st.latched);
+  EXPECT_DOUBLE_EQ(st.link_scale, 0.0);
+  st = at(1.001);
+  EXPECT_TRUE(st.latched);
+  EXPECT_EQ(st.first_reason, kReasonCentralLost);
+  EXPECT_NE(std::string(st.text.data()).find("1.001 s > 1.000 s"), std::string::npos) << st.text.data();
+}
+
+TEST(EStopSupervisor, ShortCentralGapResumesByItself) {
   EStopSupervisor s = armed();
-  SupervisorInputs in = healthy(0.0);
+  SupervisorInputs in = healthy(0.5);
   in.central_t = 0.0;
-  in.plan_t = in.pose_t = in.motor_t = 0.15;
-  EXPECT_FALSE(s.step(0.15, in).active);   // exactly at the limit: still fine
+  EXPECT_EQ(s.step(0.5, in).stopping, static_cast<std::uint32_t>(kReasonCentralLost));
+  in = healthy(0.52);  // the heartbeat is back
+  const EStopState& st = s.step(0.52, in);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, 0u);
+  EXPECT_DOUBLE_EQ(st.link_scale, 1.0);
+  EXPECT_STREQ(st.text.data(), "ok");
+}
+
+TEST(EStopSupervisor, ZeroRampStopsAtTheTimeout) {
+  SupervisorParams p;
+  p.central_stop_ramp = 0.0;
+  EStopSupervisor s = armed(p);
+  SupervisorInputs in = healthy(0.15);
+  in.central_t = 0.0;
+  EXPECT_EQ(s.step(0.15, in).stopping, 0u);
+  EXPECT_DOUBLE_EQ(s.state().link_scale, 1.0);
   in.plan_t = in.pose_t = in.motor_t = 0.151;
-  EXPECT_TRUE(s.step(0.151, in).active);
-  EXPECT_EQ(s.state().first_reason, kReasonCentralLost);
-  EXPECT_NE(std::string(s.state().text.data()).find("0.151 s > 0.150 s"), std::string::npos)
-      << s.state().text.data();
+  EXPECT_EQ(s.step(0.151, in).stopping, static_cast<std::uint32_t>(kReasonCentralLost));
+  EXPECT_DOUBLE_EQ(s.state().link_scale, 0.0);
 }
 
 TEST(EStopSupervisor, AccumulatesReasonsAndKeepsTheFirst) {
@@ -140,6 +189,16 @@ TEST(SupervisorParams, Validation) {
   p = SupervisorParams{};
   p.enabled = 1u << 20;
   EXPECT_FALSE(p.validate().ok());
+  for (double ramp : {-0.01, 0.15, 0.2, std::nan("")}) {
+    p = SupervisorParams{};
+    p.central_stop_ramp = ramp;
+    ASSERT_FALSE(p.validate().ok()) << ramp;
+    EXPECT_NE(p.validate().error().message.find("central_stop_ramp"), std::string::npos);
+  }
+  p = SupervisorParams{};
+  p.central_grace = 0.1;  // below central_timeout
+  ASSERT_FALSE(p.validate().ok());
+  EXPECT_NE(p.validate().error().message.find("central_grace"), std::string::npos);
 }
 
 }  // namespace
