@@ -42,15 +42,19 @@ void ControlCore::onPose(double t, const core::Pose2& pose) {
 
 void ControlCore::onCentralHeartbeat(double t) { in_.central_t = t; }
 
+double ControlCore::zoneSpeed() const { return std::max(limiter_.current().v, zone_hold_v_); }
+
 void ControlCore::onCoord(double, const core::CoordCommand& cmd) { coord_ = cmd; }
 
 void ControlCore::onScan(double, const core::LaserScan& scan) {
-  scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, limiter_.current().v, p_.stop_zone) >=
+  scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, zoneSpeed(), p_.stop_zone) >=
                   p_.stop_zone.min_points;
 }
 
 void ControlCore::onObstacles(double, std::span<const core::TrackedObstacle> obstacles) {
-  obstacle_in_zone_ = obstacleInStopZone(obstacles, pose_, limiter_.current().v, p_.stop_zone);
+  const ZoneOccupancy z = obstacleZoneOccupancy(obstacles, pose_, zoneSpeed(), p_.stop_zone);
+  obstacle_in_zone_ = z.occupied;
+  obstacle_behind_ = z.behind;
 }
 
 void ControlCore::onCanFrame(double t, const can::CanFrame& f) {
@@ -132,6 +136,11 @@ core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
     limiter_.stopNow();
     return core::Twist2{};
   }
+  if ((st.stopping & kZoneReasons) == 0) {
+    zone_hold_v_ = 0.0;
+  } else if (zone_hold_v_ == 0.0) {  // a zone stop begins: keep the zone this deep
+    zone_hold_v_ = std::max(prev.v, kZoneHoldMin);
+  }
   core::Twist2 c;
   if ((st.stopping & kReasonCentralLost) != 0) {
     if (!ramping_) {  // the controlled stop begins: ramp from what the wheels do now
@@ -143,6 +152,11 @@ core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
   } else {
     ramping_ = false;
     c = limiter_.step(out_.follow.cmd, dt);
+  }
+  if ((st.stopping & kZoneReasons) != 0 && !zoneStopAllows(c, obstacle_behind_)) {
+    limiter_.stopNow();  // the zone is occupied and this would approach it
+    ramp_from_ = core::Twist2{};
+    return core::Twist2{};
   }
   return c;
 }

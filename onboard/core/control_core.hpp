@@ -21,6 +21,15 @@
 // scaled by the supervisor's link_scale (1 -> 0 over central_stop_ramp,
 // along the same arc), and the limiter is kept at that value so driving
 // resumes smoothly when the heartbeat returns.
+//
+// Zone stop (supervisor "stopping", obstacle/scan in the stop zone): no
+// EStop frame, no latch; the limited command passes only if
+// zoneStopAllows() it (turning in place, reversing away), otherwise the
+// command is zero at once (limiter stopNow). FLEE/HOLD/push commands from
+// the coordination layer therefore still act; the stop ends when the zone
+// is clear. While it lasts the zone keeps the depth it had at the speed
+// when the stop began (otherwise the zone would shrink as the robot stops,
+// clear, and the robot would creep forward stop by stop).
 #pragma once
 
 #include <array>
@@ -109,6 +118,7 @@ class ControlCore {
  private:
   SupervisorInputs inputs() const;
   core::Twist2 command(const core::Twist2& prev, double dt);
+  double zoneSpeed() const;  // speed that sets the zone depth
 
   ControlParams p_;
   PathFollower follower_;
@@ -123,6 +133,10 @@ class ControlCore {
   bool ramping_ = false;
   bool scan_in_zone_ = false;
   bool obstacle_in_zone_ = false;
+  bool obstacle_behind_ = false;  // an intruding obstacle's centre is behind the base
+  // Zone stop: the speed whose zone depth is kept until the zone is clear (0: none).
+  static constexpr double kZoneHoldMin = 1e-9;
+  double zone_hold_v_ = 0.0;
   ExternalEStop external_;
   std::size_t pending_ = 0;  // reset frames waiting for the next step
   std::array<can::CanFrame, kMaxFrames> frames_{};

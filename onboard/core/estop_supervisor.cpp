@@ -78,8 +78,6 @@ std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) co
   if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
   if (stale(t, in.central_t, p_.central_grace)) r |= kReasonCentralLost;
   if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
-  if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
-  if (in.scan_in_zone) r |= kReasonScanInZone;
   if (stale(t, in.motor_t, p_.motor_timeout)) r |= kReasonMotorLost;
   if (in.motor_fault) r |= kReasonMotorFault;
   if (in.bus_down) r |= kReasonBusDown;
@@ -91,6 +89,8 @@ std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) co
 std::uint32_t EStopSupervisor::evaluateStops(double t, const SupervisorInputs& in) const {
   std::uint32_t r = 0;
   if (stale(t, in.central_t, p_.central_timeout - p_.central_stop_ramp)) r |= kReasonCentralLost;
+  if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
+  if (in.scan_in_zone) r |= kReasonScanInZone;
   return r & p_.enabled;
 }
 

@@ -23,6 +23,13 @@
 // heartbeat arrives. Only a heartbeat older than central_grace is the
 // latching reason kReasonCentralLost. The caller scales its command by
 // link_scale while the stop lasts (ControlCore does).
+//
+// Stop zone (docs/ONBOARD.md "Stop zone"): an obstacle or scan points in
+// the zone are non-latching stops too (kZoneReasons in `stopping`): the
+// caller commands zero, except motion that does not approach what is in the
+// zone (zoneStopAllows), and the stop ends when the zone is clear. Latched
+// e-stops are for faults: central lost beyond central_grace, plan/pose/
+// motor stale, motor fault, bus down/off, external.
 #pragma once
 
 #include <array>
@@ -55,8 +62,10 @@ const char* reasonName(std::uint32_t reasons);
 /// "Never seen": use as the timestamp of a source that has not reported yet.
 inline constexpr double kNever = -std::numeric_limits<double>::infinity();
 
+/// The stop-zone reasons: non-latching stops (see "Stop zone" above).
+inline constexpr std::uint32_t kZoneReasons = kReasonObstacleInZone | kReasonScanInZone;
 /// Reasons that stop the robot without latching (EStopState::stopping).
-inline constexpr std::uint32_t kStopReasons = kReasonCentralLost;
+inline constexpr std::uint32_t kStopReasons = kReasonCentralLost | kZoneReasons;
 
 struct SupervisorParams {
   double plan_timeout = 1.0;       ///< [s]

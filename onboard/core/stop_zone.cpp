@@ -43,19 +43,34 @@ std::uint32_t scanPointsInStopZone(const core::LaserScan& scan, const core::Pose
   return n;
 }
 
-bool obstacleInStopZone(std::span<const core::TrackedObstacle> obstacles, const core::Pose2& robot,
-                        double v, const StopZoneParams& p) {
+ZoneOccupancy obstacleZoneOccupancy(std::span<const core::TrackedObstacle> obstacles,
+                                    const core::Pose2& robot, double v, const StopZoneParams& p) {
   const core::Pose2 inv = robot.inverse();
   const core::Box zone{core::Vec2(p.front, -0.5 * p.width),
                        core::Vec2(stopZoneReach(p, v), 0.5 * p.width)};
+  ZoneOccupancy z;
   for (const core::TrackedObstacle& o : obstacles) {
     if (!core::isFinite(o.pos) || !std::isfinite(o.radius)) continue;
     const core::Vec2 c = inv.apply(o.pos);
     const core::Vec2 nearest(std::clamp(c.x(), zone.min.x(), zone.max.x()),
                              std::clamp(c.y(), zone.min.y(), zone.max.y()));
-    if ((c - nearest).norm() <= std::max(o.radius, 0.0)) return true;
+    if ((c - nearest).norm() <= std::max(o.radius, 0.0)) {
+      z.occupied = true;
+      if (c.x() < 0.0) z.behind = true;
+    }
   }
-  return false;
+  return z;
+}
+
+bool obstacleInStopZone(std::span<const core::TrackedObstacle> obstacles, const core::Pose2& robot,
+                        double v, const StopZoneParams& p) {
+  return obstacleZoneOccupancy(obstacles, robot, v, p).occupied;
+}
+
+bool zoneStopAllows(const core::Twist2& cmd, bool obstacle_behind) {
+  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) return false;
+  if (cmd.v > 0.0) return false;
+  return cmd.v == 0.0 || !obstacle_behind;
 }
 
 }  // namespace pecman::onboard

@@ -40,4 +40,24 @@ std::uint32_t scanPointsInStopZone(const core::LaserScan& scan, const core::Pose
 bool obstacleInStopZone(std::span<const core::TrackedObstacle> obstacles, const core::Pose2& robot,
                         double v, const StopZoneParams& p);
 
+/// What is in the zone, for the zone-stop motion rule.
+struct ZoneOccupancy {
+  bool occupied = false;  ///< a disc overlaps the zone
+  bool behind = false;    ///< one of those discs has its centre at x < 0 (base frame)
+};
+ZoneOccupancy obstacleZoneOccupancy(std::span<const core::TrackedObstacle> obstacles,
+                                    const core::Pose2& robot, double v, const StopZoneParams& p);
+
+/// The zone-stop motion rule: may a robot whose zone is occupied execute
+/// cmd? Allowed is motion along which the distance from the base origin to
+/// every intruder does not shrink. A point q (base frame) moves at
+/// d|q|/dt = -v q.x / |q| under any (v, w): rotation never changes it, so
+/// rotation in place always passes; forward motion (v > 0) never passes
+/// (everything in the zone lies ahead); reversing passes unless an
+/// intruding obstacle has its centre behind the base (obstacle_behind).
+/// Non-finite commands do not pass. Distance is measured from the base
+/// origin: for a non-circular footprint a rotation may swing a corner
+/// closer (docs/ONBOARD.md "Stop zone").
+bool zoneStopAllows(const core::Twist2& cmd, bool obstacle_behind);
+
 }  // namespace pecman::onboard

@@ -300,6 +300,49 @@ void centralGap(Probe& p) {
   p.metric("central_gap_resume_s", p.now() - t_back);
 }
 
+// Stop zone: scan points in it stop the robot by the deadline without an
+// EStop frame or a latch; forward motion stays blocked while it is
+// occupied; the robot drives again by itself once it is clear (no reset).
+void scanZone(Probe& p) {
+  p.send_scan = true;
+  p.runFor(0.5);
+  const std::size_t m = p.mark();
+  const double t = p.now();
+  const core::Pose2& r = p.world.pose();
+  p.discs = {core::Circle{r.apply(core::Vec2(p.cfg.control.stop_zone.front + 0.25, 0.0)), 0.08}};
+  const double due = t + 0.1 + 1.0 / p.cfg.control.rate_hz;  // a scan period + a tick
+  if (!p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); },
+                  std::max(0.0, due - p.now()) + p.opt.slack + 1.0)) {
+    p.discs.clear();
+    return p.fail("scan_zone: no zero-velocity frame after the zone was occupied");
+  }
+  const std::size_t z = p.firstZeroSince(m);
+  const double lat = p.commands[z].t - due;
+  p.metric("scan_zone_latency_s", lat);
+  p.note(fmt("scan_zone: zero-velocity frame %.3f ms after the deadline", lat * 1e3));
+  if (lat > p.opt.slack) p.fail(fmt("scan_zone: zero velocity %.1f ms after its deadline", lat * 1e3));
+  if (!p.runUntil([&] { return p.estop.valid && p.estop.active && (p.estop.reasons & kReasonScanInZone); }, 1.0 + p.opt.slack)) {
+    p.fail("scan_zone: estop_state does not report the zone (got '" + p.estop.text + "')");
+  }
+  p.runFor(1.0);  // still occupied: FOLLOW (forward) stays blocked
+  if (const std::size_t n = p.nonZeroSince(z + 1); n > 0) {
+    p.fail(fmt("scan_zone: %.0f non-zero velocity frames while the zone was occupied", static_cast<double>(n)));
+  }
+  for (std::size_t i = m; i < p.commands.size(); ++i) {
+    if (p.commands[i].estop_frame) {
+      p.fail("scan_zone: an EStop frame for a zone stop (must not latch)");
+      break;
+    }
+  }
+  if (p.estop.text.rfind("e-stop at", 0) == 0) p.fail("scan_zone: latched: " + p.estop.text);
+  p.discs.clear();
+  const double t_clear = p.now();
+  if (!p.runUntil([&] { return p.moving(0.2); }, 3.0 + p.opt.slack)) {
+    return p.fail("scan_zone: did not drive again once the zone was clear (no reset sent); estop_state '" + p.estop.text + "'");
+  }
+  p.metric("scan_zone_clear_to_drive_s", p.now() - t_clear);
+}
+
 void runScenario(Probe& p, const std::string& name) {
   const SupervisorParams& sp = p.cfg.control.supervisor;
   const auto stopAndResume = [&](bool& flag) {
@@ -366,19 +409,7 @@ void runScenario(Probe& p, const std::string& name) {
     return tripLatchReset(p, {kReasonBusDown, "bus_down", [] {}, [t_up] { return t_up; },
                               2.0 / p.cfg.control.rate_hz, [] {}});
   }
-  if (name == "scan-zone") {
-    p.send_scan = true;
-    p.runFor(0.5);
-    double t = 0.0;
-    return tripLatchReset(
-        p, {kReasonScanInZone, "scan_zone",
-            [&] {
-              t = p.now();
-              const core::Pose2& r = p.world.pose();
-              p.discs = {core::Circle{r.apply(core::Vec2(p.cfg.control.stop_zone.front + 0.25, 0.0)), 0.08}};
-            },
-            [&] { return t; }, 0.1 + 1.0 / p.cfg.control.rate_hz, [&] { p.discs.clear(); }});
-  }
+  if (name == "scan-zone") return scanZone(p);
   if (name == "obstacles") {
     p.publishMap();
     p.send_scan = true;

@@ -180,6 +180,7 @@ TEST_F(OnboardIntegration, PlanStale) { EXPECT_TRUE(run("plan-stale").ok); }
 TEST_F(OnboardIntegration, PoseStale) { EXPECT_TRUE(run("pose-stale").ok); }
 TEST_F(OnboardIntegration, MotorControllerLost) { EXPECT_TRUE(run("motor-lost").ok); }
 TEST_F(OnboardIntegration, BusDown) { EXPECT_TRUE(run("bus-down").ok); }
+// Stop zone: a stop that releases by itself when the zone clears (no latch).
 TEST_F(OnboardIntegration, ScanPointsInStopZone) { EXPECT_TRUE(run("scan-zone").ok); }
 TEST_F(OnboardIntegration, ObstaclesFromResidualClustering) { EXPECT_TRUE(run("obstacles").ok); }
 TEST_F(OnboardIntegration, CoordHoldFleeFollow) { EXPECT_TRUE(run("coord").ok); }

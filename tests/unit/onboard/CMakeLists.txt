@@ -2,7 +2,7 @@ find_package(Threads REQUIRED)
 pecman_add_test(onboard_core_test
   SOURCES velocity_limiter_test.cpp path_follower_test.cpp estop_supervisor_test.cpp
           stop_zone_test.cpp motor_link_test.cpp control_core_test.cpp spsc_ring_test.cpp
-          external_estop_test.cpp
+          external_estop_test.cpp zone_stop_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/unit/perception/alloc_counter.cpp
   DEPS pecman::onboard_core Threads::Threads)
 pecman_add_test(can_driver_test

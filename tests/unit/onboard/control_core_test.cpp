@@ -223,7 +223,11 @@ TEST_F(ControlCoreTest, ScanInStopZone) {
   core_.onScan(t_, scan);
   feed(t_ + 0.02);
   core_.onPlan(t_ + 0.02, std::vector<core::Vec2>{{0, 0}, {5, 0}}).ok();
-  EXPECT_EQ(core_.step(t_ + 0.02).estop.first_reason, kReasonScanInZone);
+  // A zone stop: zero at once, not latched (before: a latched e-stop).
+  const TickOutput& out = core_.step(t_ + 0.02);
+  EXPECT_FALSE(out.estop.latched);
+  EXPECT_EQ(out.estop.stopping, static_cast<std::uint32_t>(kReasonScanInZone));
+  EXPECT_EQ(out.cmd.v, 0.0);
 }
 
 TEST_F(ControlCoreTest, BusOffAndMotorFault) {

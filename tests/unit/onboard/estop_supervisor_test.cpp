@@ -47,8 +47,6 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
       {"central", kReasonCentralLost,
        [&](auto& in, double t) { in.central_t = t - p.central_grace - 0.001; }},
       {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_timeout - 0.01; }},
-      {"obstacle", kReasonObstacleInZone, [](auto& in, double) { in.obstacle_in_zone = true; }},
-      {"scan", kReasonScanInZone, [](auto& in, double) { in.scan_in_zone = true; }},
       {"motor heartbeat", kReasonMotorLost,
        [&](auto& in, double t) { in.motor_t = t - p.motor_timeout - 0.01; }},
       {"motor fault", kReasonMotorFault, [](auto& in, double) { in.motor_fault = true; }},
@@ -81,7 +79,32 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
     EXPECT_FALSE(s.step(1.06, healthy(1.06)).active);
     all |= c.reason;
   }
-  EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll));
+  EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll) & ~kZoneReasons);
+}
+
+// Stop zone (issue 21 item 3): occupancy stops without latching and the
+// stop ends by itself when the zone clears; it never blocks a reset.
+// (Before: the zone reasons latched like every other source.)
+TEST(EStopSupervisor, ZoneReasonsStopWithoutLatching) {
+  for (const std::uint32_t reason : {kReasonObstacleInZone, kReasonScanInZone}) {
+    SCOPED_TRACE(reasonName(reason));
+    EStopSupervisor s = armed();
+    SupervisorInputs in = healthy(1.0);
+    in.obstacle_in_zone = reason == kReasonObstacleInZone;
+    in.scan_in_zone = reason == kReasonScanInZone;
+    EXPECT_EQ(s.evaluate(1.0, in), 0u);
+    EXPECT_EQ(s.evaluateStops(1.0, in), reason);
+    const EStopState& st = s.step(1.0, in);
+    EXPECT_FALSE(st.active);
+    EXPECT_FALSE(st.latched);
+    EXPECT_EQ(st.stopping, reason);
+    EXPECT_NE(std::string(st.text.data()).find(reasonName(reason)), std::string::npos) << st.text.data();
+    EXPECT_EQ(s.reset(1.01, in), 0u);  // nothing latched
+    const EStopState& clear = s.step(1.02, healthy(1.02));
+    EXPECT_FALSE(clear.active);
+    EXPECT_EQ(clear.stopping, 0u);
+    EXPECT_STREQ(clear.text.data(), "ok");
+  }
 }
 
 // Graded link loss (issue 21 item 4), defaults: age < 0.10 s fine; a

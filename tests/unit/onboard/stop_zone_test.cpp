@@ -68,6 +68,33 @@ TEST(StopZone, ObstacleDiscOverlap) {
   EXPECT_FALSE(obstacleInStopZone(obs, robot, 0.6, p));
 }
 
+TEST(StopZone, OccupancyReportsObstacleCentresBehindTheBase) {
+  StopZoneParams p;
+  const core::Pose2 robot{1.0, 2.0, 0.0};
+  std::vector<core::TrackedObstacle> obs(1);
+  obs[0].pos = robot.apply(core::Vec2(0.5, 0.0));
+  obs[0].radius = 0.1;
+  ZoneOccupancy z = obstacleZoneOccupancy(obs, robot, 0.0, p);
+  EXPECT_TRUE(z.occupied);
+  EXPECT_FALSE(z.behind);
+  obs[0].pos = robot.apply(core::Vec2(-0.1, 0.3));  // a big disc beside/behind reaching in
+  obs[0].radius = 0.45;
+  z = obstacleZoneOccupancy(obs, robot, 0.0, p);
+  EXPECT_TRUE(z.occupied);
+  EXPECT_TRUE(z.behind);
+}
+
+TEST(StopZone, ZoneStopAllowsOnlyMotionThatDoesNotApproach) {
+  EXPECT_FALSE(zoneStopAllows(core::Twist2{0.1, 0.0}, false));   // forward
+  EXPECT_FALSE(zoneStopAllows(core::Twist2{0.1, 1.0}, false));   // forward arc
+  EXPECT_TRUE(zoneStopAllows(core::Twist2{0.0, 1.0}, false));    // turn in place
+  EXPECT_TRUE(zoneStopAllows(core::Twist2{0.0, 1.0}, true));
+  EXPECT_TRUE(zoneStopAllows(core::Twist2{-0.1, 0.5}, false));   // reverse away
+  EXPECT_FALSE(zoneStopAllows(core::Twist2{-0.1, 0.0}, true));   // reverse into one behind
+  EXPECT_TRUE(zoneStopAllows(core::Twist2{}, true));
+  EXPECT_FALSE(zoneStopAllows(core::Twist2{std::nan(""), 0.0}, false));
+}
+
 TEST(StopZoneParams, Validation) {
   StopZoneParams p;
   EXPECT_TRUE(p.validate().ok());
