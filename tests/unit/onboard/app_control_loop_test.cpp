@@ -115,6 +115,20 @@ class ControlLoopTest : public ::testing::Test {
     }
     return bus_.count();
   }
+  // After an external e-stop at or after `mark`: an EStop frame, no velocity
+  // after it, latched for "external", taken in an event step (not at the
+  // next tick). Returns the index of the EStop frame (count() if none).
+  std::size_t expectExternalLatch(std::size_t mark, const char* what) {
+    const std::size_t e = firstEStop(mark);
+    EXPECT_LT(e, bus_.count()) << "no EStop frame after " << what;
+    if (e >= bus_.count()) return e;
+    EXPECT_EQ(forwardCommands(e), 0u) << "velocity commanded after the e-stop";
+    const StatusSnapshot s = status();
+    EXPECT_TRUE(s.estop.latched);
+    EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
+    EXPECT_GE(loop_.stats().event_steps, 1u);
+    return e;
+  }
   std::size_t forwardCommands(std::size_t from) const {
     std::size_t n = 0;
     for (std::size_t i = from; i < bus_.count(); ++i) {
@@ -157,13 +171,8 @@ TEST_F(ControlLoopTest, ExternalEStopStepsAtOnceAndStaysLatched) {
   ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{t0, true}));
   ch_.wake.notify();
   feedFor(0.5);
-  const std::size_t e = firstEStop(mark);
-  ASSERT_LT(e, bus_.count()) << "no EStop frame after /estop true";
-  EXPECT_EQ(forwardCommands(e), 0u) << "velocity commanded after the e-stop";
-  const StatusSnapshot s = status();
-  EXPECT_TRUE(s.estop.latched);
-  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
-  EXPECT_GE(loop_.stats().event_steps, 1u);  // not waiting for the next tick
+  const std::size_t e = expectExternalLatch(mark, "/estop true");
+  ASSERT_LT(e, bus_.count());
   std::printf("external -> EStop frame %.3f ms\n", (bus_.at(e).t - t0) * 1e3);
 }
 
@@ -194,13 +203,9 @@ TEST_F(ControlLoopTest, CanEStopAssertThenReleaseInOnePeriodLatchesAtOnce) {
   ASSERT_TRUE(ch_.can_rx.tryPush(can_driver::TimedFrame{t0, native::encode(native::EStop{false, 5, 0})}));
   ch_.wake.notify();
   feedFor(0.3);
-  const std::size_t e = firstEStop(mark);
-  ASSERT_LT(e, bus_.count()) << "no EStop frame after assert + release";
-  EXPECT_EQ(forwardCommands(e), 0u) << "velocity commanded after the e-stop";
+  const std::size_t e = expectExternalLatch(mark, "assert + release");
+  ASSERT_LT(e, bus_.count());
   const StatusSnapshot s = status();
-  EXPECT_TRUE(s.estop.latched);
-  EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonExternal));
-  EXPECT_GE(loop_.stats().event_steps, 1u);
   // Latency: arrival (t0) -> after the send; the EStop frame was sent in between.
   EXPECT_GE(s.last_estop_latency, bus_.at(e).t - t0);
   EXPECT_LT(s.last_estop_latency - (bus_.at(e).t - t0), 0.005);
