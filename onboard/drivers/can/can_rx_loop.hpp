@@ -32,8 +32,8 @@ using RxRing = onboard::SpscRing<TimedFrame, 1024>;
 
 /// Who to wake for which frames. fd < 0 or urgent == nullptr: nobody.
 struct RxWake {
-  int fd = -1;                                    ///< an eventfd owned by the caller
-  bool (*urgent)(const can::CanFrame&) = nullptr; ///< pure, called once per frame
+  int fd = -1;                                     ///< an eventfd owned by the caller
+  bool (*urgent)(const can::CanFrame&) = nullptr;  ///< pure, called once per frame
 };
 
 /// CLOCK_MONOTONIC in seconds.

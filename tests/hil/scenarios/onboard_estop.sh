@@ -3,10 +3,13 @@
 # other on one running onboard: central heartbeat lost, plan stale, pose
 # stale, motor-controller heartbeat lost (pecman-motor-sim SIGSTOPped),
 # external /robot1/estop, scan points in the stop zone. For each: zero-
-# velocity frames by the source's deadline (+ slack, TCG is slow), the
-# e-stop stays latched after the source recovers (/robot1/estop_state keeps
-# the reason), and /robot1/estop false resets it. Then 20 external e-stop
-# cycles measure trigger -> zero-velocity frame latency (reported only).
+# velocity frames by the source's deadline (+ slack, TCG is slow). The
+# latching sources (central lost beyond central_grace, plan, pose, motor,
+# external) stay latched after the source recovers (/robot1/estop_state
+# keeps the reason) and /robot1/estop false resets them; the stop zone is a
+# non-latching stop that ends by itself when the zone is clear (docs/
+# ONBOARD.md "Stop zone"). Then 20 external e-stop cycles measure trigger ->
+# zero-velocity frame latency (reported only).
 # hil-binaries: pecman-onboard pecman-motor-sim pecman-onboard-probe
 # hil-artifacts: onboard.log motor_sim.log probe-*.log candump.log
 # hil-files: tests/hil/scenarios/onboard_common.inc
@@ -24,4 +27,4 @@ probe_run latency latency --repeat 20 || fails="$fails latency"
 onboard_down
 grep -h '^HIL-METRIC' probe-*.log
 [ -z "$fails" ] || hil_fail "e-stop scenarios failed:$fails"
-echo "onboard_estop: every source latched, stayed latched and reset"
+echo "onboard_estop: every source stopped the robot; latching ones stayed latched and reset, the zone released by itself"

@@ -26,8 +26,10 @@ TEST(ExternalEStop, ClassifiesEveryEStopFrameShape) {
   EXPECT_EQ(classifyEStopFrame(estopFrame(0x00, 0)), EStopFrameKind::kOwn);
   for (int bits : {0x02, 0x03, 0x80, 0xFF}) {
     const auto flags = static_cast<std::uint8_t>(bits);
-    EXPECT_EQ(classifyEStopFrame(estopFrame(flags, 5)), EStopFrameKind::kReservedBits) << int{flags};
-    EXPECT_EQ(classifyEStopFrame(estopFrame(flags, 0)), EStopFrameKind::kReservedBits) << int{flags};
+    EXPECT_EQ(classifyEStopFrame(estopFrame(flags, 5)), EStopFrameKind::kReservedBits)
+        << int{flags};
+    EXPECT_EQ(classifyEStopFrame(estopFrame(flags, 0)), EStopFrameKind::kReservedBits)
+        << int{flags};
   }
   for (int dlc = 0; dlc <= 8; ++dlc) {
     if (dlc == 4) continue;
@@ -94,8 +96,8 @@ TEST(ExternalEStop, OwnFramesAndOtherIdsChangeNothing) {
 // still latches, and the latch keeps the arrival time of the assert.
 TEST(ExternalEStop, CoreTopicTrueThenFalseBeforeTheStepLatches) {
   ControlParams p;
-  p.supervisor.enabled = kReasonAll & ~(kReasonPlanStale | kReasonPoseStale | kReasonCentralLost |
-                                        kReasonMotorLost);
+  p.supervisor.enabled =
+      kReasonAll & ~(kReasonPlanStale | kReasonPoseStale | kReasonCentralLost | kReasonMotorLost);
   ControlCore core(p);
   EXPECT_FALSE(core.step(0.0).estop.active);
   core.setExternalEStop(0.013, true);

@@ -39,7 +39,8 @@ struct Robot {
   const TickOutput& step(double t, double dt) {
     const TickOutput& out = core.step(t);
     const double yaw = pose.yaw + 0.5 * out.cmd.w * dt;
-    pose = core::Pose2{pose.x + out.cmd.v * dt * std::cos(yaw), pose.y + out.cmd.v * dt * std::sin(yaw),
+    pose = core::Pose2{pose.x + out.cmd.v * dt * std::cos(yaw),
+                       pose.y + out.cmd.v * dt * std::sin(yaw),
                        core::Pose2::normalizeAngle(pose.yaw + out.cmd.w * dt)};
     return out;
   }
@@ -117,9 +118,10 @@ TEST(ZoneStop, DoorwayMeetingNeitherLatchesAndBothGetThrough) {
     EXPECT_GT(gap(), 2 * radius) << "collision at t=" << t;
     if (ob.cmd.v > 0.1) b_moved = true;
   }
-  std::printf("doorway: stopped %.3f m apart (centres); after %.1f s A is %.3f m from its flee "
-              "target, B at x = %.2f\n",
-              gap0, 600 * dt, core::dist(a.pose.position(), flee.target), b.pose.x);
+  std::printf(
+      "doorway: stopped %.3f m apart (centres); after %.1f s A is %.3f m from its flee "
+      "target, B at x = %.2f\n",
+      gap0, 600 * dt, core::dist(a.pose.position(), flee.target), b.pose.x);
   EXPECT_LT(core::dist(a.pose.position(), flee.target), 0.3) << "A did not reach its flee target";
   EXPECT_TRUE(b_moved) << "B never drove on after A left";
   EXPECT_LT(b.pose.x, 0.0) << "B did not get through the doorway";
