@@ -27,7 +27,7 @@ struct Heartbeat {
 /// values as pecman::onboard::EStopReason (tests/unit/msg checks it).
 namespace estop_reason {
 inline constexpr std::uint32_t kPlanStale = 1u;         ///< no plan within plan_timeout (only while following)
-inline constexpr std::uint32_t kCentralLost = 2u;       ///< central heartbeat older than central_timeout
+inline constexpr std::uint32_t kCentralLost = 2u;       ///< central heartbeat late (stop) or older than central_grace (latched)
 inline constexpr std::uint32_t kPoseStale = 4u;         ///< no pose within pose_timeout
 inline constexpr std::uint32_t kObstacleInZone = 8u;    ///< a tracked obstacle inside the stop zone
 inline constexpr std::uint32_t kScanInZone = 16u;       ///< scan points inside the stop zone
