@@ -44,16 +44,20 @@ void ControlCore::onPose(double t, const core::Pose2& pose) {
 
 void ControlCore::onCentralHeartbeat(double t) { in_.central_t = t; }
 
+double ControlCore::zoneSpeed() const { return std::max(limiter_.current().v, zone_hold_v_); }
+
 void ControlCore::onCoord(double, const core::CoordCommand& cmd) { coord_ = cmd; }
 
 void ControlCore::onScan(double t, const core::LaserScan& scan) {
   guard_.setScan(t, scan, pose_.compose(p_.lidar_mount));
-  scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, limiter_.current().v, p_.stop_zone) >=
+  scan_in_zone_ = scanPointsInStopZone(scan, p_.lidar_mount, zoneSpeed(), p_.stop_zone) >=
                   p_.stop_zone.min_points;
 }
 
 void ControlCore::onObstacles(double, std::span<const core::TrackedObstacle> obstacles) {
-  obstacle_in_zone_ = obstacleInStopZone(obstacles, pose_, limiter_.current().v, p_.stop_zone);
+  const ZoneOccupancy z = obstacleZoneOccupancy(obstacles, pose_, zoneSpeed(), p_.stop_zone);
+  obstacle_in_zone_ = z.occupied;
+  obstacle_behind_ = z.behind;
 }
 
 void ControlCore::onCanFrame(double t, const can::CanFrame& f) {
@@ -95,10 +99,23 @@ double ControlCore::nextDeadline(double t) const {
     if (enabled && std::isfinite(stamp) && d >= t) next = std::min(next, d);
   };
   consider(in.plan_required && (sp.enabled & kReasonPlanStale), in.plan_t, sp.plan_timeout);
-  consider((sp.enabled & kReasonCentralLost) != 0, in.central_t, sp.central_timeout);
+  const bool central = (sp.enabled & kReasonCentralLost) != 0;
+  consider(central, in.central_t, sp.central_timeout - sp.central_stop_ramp);  // stop begins
+  consider(central, in.central_t, sp.central_timeout);                         // zero
+  consider(central, in.central_t, sp.central_grace);                           // latch
   consider((sp.enabled & kReasonPoseStale) != 0, in.pose_t, sp.pose_timeout);
   consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_timeout);
   return next;
+}
+
+bool ControlCore::wantsEventStep(double t) const {
+  const EStopState& last = out_.estop;
+  if (last.active) return false;
+  const SupervisorInputs in = inputs();
+  if (supervisor_.evaluate(t, in) != 0) return true;
+  if ((supervisor_.evaluateStops(t, in) & ~last.stopping) != 0) return true;
+  const bool moving = out_.cmd.v != 0.0 || out_.cmd.w != 0.0;
+  return moving && supervisor_.linkScale(t, in) == 0.0;
 }
 
 std::uint32_t ControlCore::requestReset(double t) {
@@ -111,6 +128,40 @@ std::uint32_t ControlCore::requestReset(double t) {
     pending_ = link_.resetFrames(std::span<can::CanFrame>(frames_).first(MotorLink::kMaxFrames));
   }
   return blocking;
+}
+
+// The wheel command of this tick from the follower's output and the
+// supervisor state (prev: last tick's command).
+core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
+  const EStopState& st = out_.estop;
+  if (st.active) {
+    ramping_ = false;
+    limiter_.stopNow();
+    return core::Twist2{};
+  }
+  if ((st.stopping & kZoneReasons) == 0) {
+    zone_hold_v_ = 0.0;
+  } else if (zone_hold_v_ == 0.0) {  // a zone stop begins: keep the zone this deep
+    zone_hold_v_ = std::max(prev.v, kZoneHoldMin);
+  }
+  core::Twist2 c;
+  if ((st.stopping & kReasonCentralLost) != 0) {
+    if (!ramping_) {  // the controlled stop begins: ramp from what the wheels do now
+      ramping_ = true;
+      ramp_from_ = prev;
+    }
+    c = core::Twist2{ramp_from_.v * st.link_scale, ramp_from_.w * st.link_scale};
+    limiter_.setCurrent(c);
+  } else {
+    ramping_ = false;
+    c = limiter_.step(out_.follow.cmd, dt);
+  }
+  if ((st.stopping & kZoneReasons) != 0 && !zoneStopAllows(c, obstacle_behind_)) {
+    limiter_.stopNow();  // the zone is occupied and this would approach it
+    ramp_from_ = core::Twist2{};
+    return core::Twist2{};
+  }
+  return c;
 }
 
 const TickOutput& ControlCore::step(double t) {
@@ -126,12 +177,7 @@ const TickOutput& ControlCore::step(double t) {
                  std::max(p_.follower.max_lookahead, p_.follower.desired_speed * p_.clearance.horizon) +
                      p_.clearance.body_radius + p_.clearance.margin);
   out_.follow = follower_.step(pose_, limiter_.current().v, coord_);
-  if (out_.estop.active) {
-    limiter_.stopNow();
-    out_.cmd = core::Twist2{};
-  } else {
-    out_.cmd = limiter_.step(out_.follow.cmd, dt);
-  }
+  out_.cmd = command(out_.cmd, dt);
   out_.wheels = toWheels(out_.cmd, p_.drive);
   // frames_[0, pending_) may hold reset frames queued by requestReset().
   std::size_t n = pending_;

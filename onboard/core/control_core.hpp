@@ -15,6 +15,21 @@
 // profile the highest-priority EStop frame comes first). External e-stops
 // (setExternalEStop, native EStop frames from other nodes) are edge-latched
 // (ExternalEStop): an assert is seen by the next step() whatever follows it.
+//
+// Controlled stop (supervisor "stopping", central heartbeat late): no EStop
+// frame, no latch; the command is the one of the tick before the stop began,
+// scaled by the supervisor's link_scale (1 -> 0 over central_stop_ramp,
+// along the same arc), and the limiter is kept at that value so driving
+// resumes smoothly when the heartbeat returns.
+//
+// Zone stop (supervisor "stopping", obstacle/scan in the stop zone): no
+// EStop frame, no latch; the limited command passes only if
+// zoneStopAllows() it (turning in place, reversing away), otherwise the
+// command is zero at once (limiter stopNow). FLEE/HOLD/push commands from
+// the coordination layer therefore still act; the stop ends when the zone
+// is clear. While it lasts the zone keeps the depth it had at the speed
+// when the stop began (otherwise the zone would shrink as the robot stops,
+// clear, and the robot would creep forward stop by stop).
 #pragma once
 
 #include <array>
@@ -95,14 +110,20 @@ class ControlCore {
   /// e-stop and step at once). O(1), no allocation, changes nothing.
   SupervisorInputs supervisorInputs() const { return inputs(); }
   std::uint32_t pendingReasons(double t) const { return supervisor_.evaluate(t, inputs()); }
+  /// True if a step at t (between ticks) would stop harder than the last
+  /// one: a latching reason while not active, a new non-latching stop
+  /// reason, or the central link scale reaching 0 while moving. O(1).
+  bool wantsEventStep(double t) const;
   /// Earliest time after which a source that is fresh now goes stale (plan,
-  /// central heartbeat, pose, motor heartbeat; +inf if none is fresh). A
-  /// caller that wakes just after it sees the timeout at once instead of up
-  /// to one period later.
+  /// central heartbeat - its stop start, zero point and grace -, pose, motor
+  /// heartbeat; +inf if none is fresh). A caller that wakes just after it
+  /// sees the timeout at once instead of up to one period later.
   double nextDeadline(double t) const;
 
  private:
   SupervisorInputs inputs() const;
+  core::Twist2 command(const core::Twist2& prev, double dt);
+  double zoneSpeed() const;  // speed that sets the zone depth
 
   ControlParams p_;
   ClearanceGuard guard_;
@@ -114,8 +135,14 @@ class ControlCore {
   core::CoordCommand coord_;
   SupervisorInputs in_;
   double last_step_t_ = kNever;
+  core::Twist2 ramp_from_;   // command when the controlled stop began
+  bool ramping_ = false;
   bool scan_in_zone_ = false;
   bool obstacle_in_zone_ = false;
+  bool obstacle_behind_ = false;  // an intruding obstacle's centre is behind the base
+  // Zone stop: the speed whose zone depth is kept until the zone is clear (0: none).
+  static constexpr double kZoneHoldMin = 1e-9;
+  double zone_hold_v_ = 0.0;
   ExternalEStop external_;
   std::size_t pending_ = 0;  // reset frames waiting for the next step
   std::array<can::CanFrame, kMaxFrames> frames_{};
