@@ -11,7 +11,8 @@ Each line of a cases file is one run:
   message  text that must appear in stdout or stderr (it names the bad input)
   arguments  shell-like words; {data} is tests/integration/cli/data, {work} a
            scratch directory holding empty.yaml (0 bytes), garbage.bin (random
-           bytes), adir/ (a directory) and missing/ (never created), {repo}
+           bytes), adir/ (a directory), fifo (a FIFO without a writer) and
+           missing/ (never created), {repo}
            the repository root
 
     run_bad_input.py --bin-dir BUILD/bin --cases cases.txt [--only BINARY] [--table]
@@ -23,6 +24,7 @@ import argparse
 import os
 import pathlib
 import random
+import re
 import shlex
 import subprocess
 import sys
@@ -53,6 +55,10 @@ def make_work(work):
     rng = random.Random(1)
     (work / "garbage.bin").write_bytes(bytes(rng.randrange(256) for _ in range(4096)))
     (work / "adir").mkdir(exist_ok=True)
+    fifo = work / "fifo"
+    if not fifo.is_fifo():
+        fifo.unlink(missing_ok=True)
+        os.mkfifo(fifo)  # no writer: a blocking open() never returns
 
 
 def run_case(bin_dir, work, timeout, case):
@@ -115,7 +121,8 @@ def main():
         rc, out, problem = run_case(a.bin_dir, work, a.timeout, case)
         n, binary, _, _, args = case
         if a.table:
-            msg = first_line(out).replace("|", "\\|").replace(str(work), "{work}").replace(str(REPO), "{repo}")
+            msg = re.sub(r"^\d{4}-\d\d-\d\dT[\d:.]+Z ", "", first_line(out))  # log timestamps vary
+            msg = msg.replace("|", "\\|").replace(str(work), "{work}").replace(str(REPO), "{repo}")
             print(f"| {binary} | `{args}` | {rc} | {msg[:140]} |")
         if problem:
             failures += 1

@@ -1,0 +1,4 @@
+robot:
+  name: robot1
+supervisor:
+  enabled: []   # every e-stop source off

@@ -1,0 +1,4 @@
+world:
+  walls: /dev/zero
+robots:
+  - name: robot1
