@@ -17,8 +17,12 @@ constexpr int kMaxLineIndicators = 16;
 
 core::Error fail(std::string_view source, int line, const std::string& what) {
   std::string m(source);
-  if (line > 0) m += ":" + std::to_string(line);
-  m += ": " + what;
+  if (line > 0) {
+    m += ':';  // appended piecewise: GCC 12 warns (-Wrestrict) on ":" + std::string
+    m += std::to_string(line);
+  }
+  m += ": ";
+  m += what;
   return core::Error{printable(m)};
 }
 

@@ -1,6 +1,7 @@
 // parseYaml: the strict YAML entry point of every loader.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "shared/infra/yaml_document.hpp"
@@ -58,12 +59,11 @@ TEST(YamlDocument, BinaryAndDeepNestingAreRefusedBeforeParsing) {
 
 TEST(YamlDocument, AliasExpansionIsBounded) {
   // Each level doubles: 2^21 nodes when walked.
-  std::string text = "l0: &l0 [x, x]\n";
-  for (int i = 1; i <= 21; ++i) {
-    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*l" + std::to_string(i - 1) +
-            ", *l" + std::to_string(i - 1) + "]\n";
-  }
-  EXPECT_NE(errorOf(text).find("YAML nodes (aliases expanding?)"), std::string::npos);
+  std::ostringstream text;
+  text << "l0: &l0 [x, x]\n";
+  for (int i = 1; i <= 21; ++i)
+    text << "l" << i << ": &l" << i << " [*l" << i - 1 << ", *l" << i - 1 << "]\n";
+  EXPECT_NE(errorOf(text.str()).find("YAML nodes (aliases expanding?)"), std::string::npos);
 }
 
 TEST(YamlDocument, ControlBytesInMessagesAreEscaped) {
