@@ -26,7 +26,9 @@ inline constexpr double kMaxMapOrigin = 1.0e6;
 /// Parses walls text; `source` names the input in error messages (a file name).
 Result<WallMap> parseWalls(std::string_view text, std::string_view source,
                            double cell_size = 1.0);
-/// Reads and parses a walls file.
+/// Reads (infra::readRegularFile: a regular file of at most 64 MiB; FIFOs
+/// and devices are refused without reading) and parses a walls file. A
+/// leading UTF-8 byte order mark is skipped (parseWalls too).
 Result<WallMap> loadWallsFile(const std::string& path, double cell_size = 1.0);
 /// Formats a map in the walls text format (round-trips exactly: 17 digits).
 std::string formatWalls(const WallMap& map);
