@@ -13,6 +13,7 @@
 #include "central/fleet/config.hpp"
 #include "central/fleet/log.hpp"
 #include "central/fleet/server.hpp"
+#include "shared/infra/text.hpp"
 
 namespace {
 
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
       usage();
       return 0;
     } else {
-      std::fprintf(stderr, "pecman-central: unknown argument '%s'\n", a.c_str());
+      std::fprintf(stderr, "pecman-central: unknown argument '%s'\n",
+                   pecman::infra::printable(a).c_str());
       usage();
       return 2;
     }

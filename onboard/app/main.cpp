@@ -17,6 +17,7 @@
 #include "onboard/app/cli.hpp"
 #include "onboard/app/config.hpp"
 #include "onboard/app/log.hpp"
+#include "shared/infra/text.hpp"
 
 namespace {
 
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
   auto o = parseCli(args);
   if (!o) {
-    std::fprintf(stderr, "pecman-onboard: %s\n%s", o.error().message.c_str(), kUsage);
+    std::fprintf(stderr, "pecman-onboard: %s\n%s",
+                 pecman::infra::printable(o.error().message).c_str(), kUsage);
     return 2;
   }
   if (o->help) {

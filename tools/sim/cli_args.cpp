@@ -3,7 +3,11 @@
 #include <charconv>
 #include <cmath>
 
+#include "shared/infra/text.hpp"
+
 namespace pecman::tools {
+
+CliError::CliError(const std::string& what) : std::runtime_error(infra::printable(what)) {}
 namespace {
 
 bool parseDouble(const std::string& s, double& out) {

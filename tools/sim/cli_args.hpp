@@ -19,9 +19,11 @@
 
 namespace pecman::tools {
 
+/// A usage error. Control bytes in the message (echoed arguments) are
+/// escaped (infra::printable), so an argument cannot drive the terminal.
 class CliError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit CliError(const std::string& what);
 };
 
 class CliArgs {

@@ -12,7 +12,7 @@ Each line of a cases file is one run:
   arguments  shell-like words; {data} is tests/integration/cli/data, {work} a
            scratch directory holding empty.yaml (0 bytes), garbage.bin (random
            bytes), adir/ (a directory), fifo (a FIFO without a writer) and
-           missing/ (never created), {repo}
+           missing/ (never created), {esc} an ESC byte (0x1b), {repo}
            the repository root
 
     run_bad_input.py --bin-dir BUILD/bin --cases cases.txt [--only BINARY] [--table]
@@ -63,7 +63,7 @@ def make_work(work):
 
 def run_case(bin_dir, work, timeout, case):
     n, binary, exit_spec, message, args = case
-    subst = {"{data}": str(HERE / "data"), "{work}": str(work), "{repo}": str(REPO)}
+    subst = {"{data}": str(HERE / "data"), "{work}": str(work), "{repo}": str(REPO), "{esc}": "\x1b"}
     for k, v in subst.items():
         args = args.replace(k, v)
         message = message.replace(k, v)
@@ -89,6 +89,8 @@ def run_case(bin_dir, work, timeout, case):
     for marker in CRASH_MARKERS:
         if marker in out:
             problems.append(f"output contains '{marker}'")
+    if "\x1b" in out:  # an echoed argument or file content could drive the terminal
+        problems.append("output contains a raw ESC byte (expected it escaped as \\x1b)")
     return p.returncode, out, "; ".join(problems)
 
 
