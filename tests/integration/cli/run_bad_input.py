@@ -11,7 +11,8 @@ Each line of a cases file is one run:
   message  text that must appear in stdout or stderr (it names the bad input)
   arguments  shell-like words; {data} is tests/integration/cli/data, {work} a
            scratch directory holding empty.yaml (0 bytes), garbage.bin (random
-           bytes), adir/ (a directory) and missing/ (never created), {repo}
+           bytes), adir/ (a directory), fifo (a FIFO without a writer) and
+           missing/ (never created), {esc} an ESC byte (0x1b), {repo}
            the repository root
 
     run_bad_input.py --bin-dir BUILD/bin --cases cases.txt [--only BINARY] [--table]
@@ -23,6 +24,7 @@ import argparse
 import os
 import pathlib
 import random
+import re
 import shlex
 import subprocess
 import sys
@@ -53,11 +55,15 @@ def make_work(work):
     rng = random.Random(1)
     (work / "garbage.bin").write_bytes(bytes(rng.randrange(256) for _ in range(4096)))
     (work / "adir").mkdir(exist_ok=True)
+    fifo = work / "fifo"
+    if not fifo.is_fifo():
+        fifo.unlink(missing_ok=True)
+        os.mkfifo(fifo)  # no writer: a blocking open() never returns
 
 
 def run_case(bin_dir, work, timeout, case):
     n, binary, exit_spec, message, args = case
-    subst = {"{data}": str(HERE / "data"), "{work}": str(work), "{repo}": str(REPO)}
+    subst = {"{data}": str(HERE / "data"), "{work}": str(work), "{repo}": str(REPO), "{esc}": "\x1b"}
     for k, v in subst.items():
         args = args.replace(k, v)
         message = message.replace(k, v)
@@ -83,6 +89,8 @@ def run_case(bin_dir, work, timeout, case):
     for marker in CRASH_MARKERS:
         if marker in out:
             problems.append(f"output contains '{marker}'")
+    if "\x1b" in out:  # an echoed argument or file content could drive the terminal
+        problems.append("output contains a raw ESC byte (expected it escaped as \\x1b)")
     return p.returncode, out, "; ".join(problems)
 
 
@@ -115,7 +123,8 @@ def main():
         rc, out, problem = run_case(a.bin_dir, work, a.timeout, case)
         n, binary, _, _, args = case
         if a.table:
-            msg = first_line(out).replace("|", "\\|").replace(str(work), "{work}").replace(str(REPO), "{repo}")
+            msg = re.sub(r"^\d{4}-\d\d-\d\dT[\d:.]+Z ", "", first_line(out))  # log timestamps vary
+            msg = msg.replace("|", "\\|").replace(str(work), "{work}").replace(str(REPO), "{repo}")
             print(f"| {binary} | `{args}` | {rc} | {msg[:140]} |")
         if problem:
             failures += 1
