@@ -9,7 +9,7 @@ if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
 foreach(_bin pecman-central pecman-onboard pecman-world pecman-sim pecman-map2walls pecman-motor-sim
-             pecman-canutil)
+             pecman-canutil pecman-demo)
   if(TARGET ${_bin})
     add_test(NAME cli.bad_input.${_bin}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_input.py

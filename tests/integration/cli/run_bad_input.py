@@ -11,8 +11,10 @@ Each line of a cases file is one run:
   message  text that must appear in stdout or stderr (it names the bad input)
   arguments  shell-like words; {data} is tests/integration/cli/data, {work} a
            scratch directory holding empty.yaml (0 bytes), garbage.bin (random
-           bytes), adir/ (a directory) and missing/ (never created), {repo}
-           the repository root
+           bytes), adir/ (a directory), missing/ (never created), map/ (a
+           copy of tests/data/maps/intel.*), a fresh copy of every
+           data/campaign_* directory and campaign_zero/ (a 0-byte
+           trials.csv), {repo} the repository root
 
     run_bad_input.py --bin-dir BUILD/bin --cases cases.txt [--only BINARY] [--table]
 
@@ -24,6 +26,7 @@ import os
 import pathlib
 import random
 import shlex
+import shutil
 import subprocess
 import sys
 
@@ -53,6 +56,16 @@ def make_work(work):
     rng = random.Random(1)
     (work / "garbage.bin").write_bytes(bytes(rng.randrange(256) for _ in range(4096)))
     (work / "adir").mkdir(exist_ok=True)
+    # Copies that a case may try to overwrite (never the repository's files).
+    maps = work / "map"
+    maps.mkdir(exist_ok=True)
+    for name in ("intel.yaml", "intel.pgm"):
+        shutil.copyfile(REPO / "tests/data/maps" / name, maps / name)
+    for d in (HERE / "data").glob("campaign_*"):
+        shutil.rmtree(work / d.name, ignore_errors=True)
+        shutil.copytree(d, work / d.name)
+    (work / "campaign_zero").mkdir(exist_ok=True)
+    (work / "campaign_zero" / "trials.csv").write_bytes(b"")
 
 
 def run_case(bin_dir, work, timeout, case):
