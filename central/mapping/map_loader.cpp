@@ -50,15 +50,22 @@ class PixelRule {
 };
 
 void fillGrey(const MapImage& img, const PixelRule& rule, core::OccupancyGrid& g) {
-  // One value per grey level: a lookup table (<= 65536 entries).
-  std::vector<std::int8_t> lut(std::size_t{img.maxval} + 1);
-  for (std::size_t v = 0; v < lut.size(); ++v) {
-    lut[v] = rule.value(static_cast<double>(v), static_cast<double>(img.maxval), false);
+  // One value per grey level: a lookup table (<= 65536 entries) when the
+  // image has more pixels than grey levels; for a small image with a large
+  // maxval (16-bit) the table would cost more than the pixels, so each pixel
+  // goes through the same rule directly (the same values either way).
+  const auto level = [&](std::size_t v) {
+    return rule.value(static_cast<double>(v), static_cast<double>(img.maxval), false);
+  };
+  std::vector<std::int8_t> lut;
+  if (std::size_t{img.width} * img.height > img.maxval) {
+    lut.resize(std::size_t{img.maxval} + 1);
+    for (std::size_t v = 0; v < lut.size(); ++v) lut[v] = level(v);
   }
   for (std::uint32_t row = 0; row < img.height; ++row) {
     const std::uint16_t* src = img.samples.data() + std::size_t{row} * img.width;
     std::int8_t* dst = g.data.data() + std::size_t{img.height - 1 - row} * img.width;
-    for (std::uint32_t x = 0; x < img.width; ++x) dst[x] = lut[src[x]];
+    for (std::uint32_t x = 0; x < img.width; ++x) dst[x] = lut.empty() ? level(src[x]) : lut[src[x]];
   }
 }
 

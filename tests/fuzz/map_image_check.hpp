@@ -1,4 +1,4 @@
-// The map_image properties, shared by map_image (images of at most 2^12
+// The map_image properties, shared by map_image (images of at most 2^10
 // pixels: the decoders, the grid conversion and the wall extraction at full
 // speed) and map_image_deep (2^14 pixels, the limits map_image had before).
 //

@@ -96,6 +96,24 @@ TEST(MapLoader, OtherMaxvalsScale) {
             (std::vector<int>{100, 0, -1}));
 }
 
+TEST(MapLoader, SmallImagesGiveTheLookupTablesValues) {
+  // 256 pixels > maxval 255: fillGrey uses its lookup table; a 1-pixel image
+  // computes the pixel directly. Both must give the same value, every mode.
+  std::vector<int> every_level(256);
+  for (int v = 0; v < 256; ++v) every_level[static_cast<std::size_t>(v)] = v;
+  for (const MapMode mode : {MapMode::kTrinary, MapMode::kScale, MapMode::kRaw}) {
+    for (const bool negate : {false, true}) {
+      const MapYaml y = yamlWith(mode, negate);
+      const std::vector<int> table = cellsOf(every_level, y);
+      ASSERT_EQ(table.size(), 256u);
+      for (int v = 0; v < 256; ++v) {
+        EXPECT_EQ(cellsOf({v}, y), std::vector<int>{table[static_cast<std::size_t>(v)]})
+            << "grey " << v << ", mode " << static_cast<int>(mode) << ", negate " << negate;
+      }
+    }
+  }
+}
+
 TEST(MapLoader, ColourIsAveragedAndAlphaFollowsTheMode) {
   // BGR order in OpenCV; only the mean matters.
   cv::Mat c(1, 3, CV_8UC3);
