@@ -4,7 +4,7 @@ namespace pecman::mapping {
 
 core::Result<core::WallMap> loadMapAsWalls(const std::string& yaml_path,
                                            const ExtractParams& params, double cell_size,
-                                           std::vector<std::string>* warnings) {
+                                           std::vector<std::string>* warnings, core::OccupancyGrid* grid) {
   auto map = loadMap(yaml_path);
   if (!map) return map.error();
   if (warnings)
@@ -13,6 +13,7 @@ core::Result<core::WallMap> loadMapAsWalls(const std::string& yaml_path,
   if (!walls) return core::makeError(yaml_path + ": " + walls.error().message);
   auto wall_map = toWallMap(*walls, cell_size);
   if (!wall_map) return core::makeError(yaml_path + ": " + wall_map.error().message);
+  if (grid) *grid = std::move(map->grid);
   return std::move(*wall_map);
 }
 

@@ -182,7 +182,12 @@ const TickOutput& ControlCore::step(double t) {
   // frames_[0, pending_) may hold reset frames queued by requestReset().
   std::size_t n = pending_;
   pending_ = 0;
-  n += link_.commandFrames(t, out_.wheels, out_.estop.active, out_.estop.reasons,
+  // Once a controlled link-loss stop has ramped to zero the controllers get
+  // an EStop too, so the wheels stop as hard as on a latched e-stop; the host
+  // does not latch, and the release goes out when heartbeats return.
+  const bool link_zero = (out_.estop.stopping & kReasonCentralLost) != 0 && out_.estop.link_scale <= 0.0;
+  const bool motor_estop = out_.estop.active || link_zero;
+  n += link_.commandFrames(t, out_.wheels, motor_estop, out_.estop.active ? out_.estop.reasons : kReasonCentralLost,
                            std::span<can::CanFrame>(frames_).subspan(n));
   out_.frames = std::span<const can::CanFrame>(frames_.data(), n);
   return out_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shared/core/result.hpp"
+#include "shared/core/sensor_types.hpp"
 #include "shared/core/wall_map.hpp"
 
 namespace pecman::sim {
@@ -47,6 +48,11 @@ bool reachable(const core::WallMap& map, core::Vec2 from, core::Vec2 to, double 
 
 /// True where a point lies in solid material (e.g. an occupied map cell).
 using SolidFn = std::function<bool(core::Vec2)>;
+
+/// Solid where `grid` has a cell above `occupied_above` (points in the grid's
+/// own frame; outside the grid nothing is solid). Walls extracted from a map
+/// are only the outlines of its occupied regions: this is their inside.
+SolidFn occupiedCells(core::OccupancyGrid grid, double occupied_above);
 
 /// A scenario on given walls (a walls file or a converted real map): uses the
 /// given starts/goals, or picks `agents` start/goal pairs automatically in

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <memory>
 
 #include "tools/sim/layout.hpp"
 #include "tools/sim/scenario.hpp"
@@ -131,6 +132,17 @@ bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, doub
   std::vector<int> comp;
   g.label(comp);
   return comp[s] == comp[t];
+}
+
+SolidFn occupiedCells(core::OccupancyGrid grid, double occupied_above) {
+  auto g = std::make_shared<const core::OccupancyGrid>(std::move(grid));
+  return [g, occupied_above](core::Vec2 p) {
+    const double c = std::cos(g->origin.yaw), s = std::sin(g->origin.yaw);
+    const double dx = p.x() - g->origin.x, dy = p.y() - g->origin.y;
+    const double gx = (c * dx + s * dy) / g->resolution, gy = (-s * dx + c * dy) / g->resolution;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < g->width && gy < g->height)) return false;
+    return g->at(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy)) > occupied_above;
+  };
 }
 
 core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, int agents,

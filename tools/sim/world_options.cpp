@@ -1,14 +1,12 @@
 #include "tools/sim/world_options.hpp"
 
-#include "central/mapping/grid_walls.hpp"
-#include "central/mapping/map_loader.hpp"
+#include "central/mapping/map_walls.hpp"
 #include "shared/core/walls_io.hpp"
 #include "tools/sim/corridor/king_layer.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
 
 namespace pecman::tools {
 namespace {
@@ -60,26 +58,15 @@ struct MapWorld {
 };
 
 MapWorld mapWorld(const WorldOptions& w) {
-  auto loaded = mapping::loadMap(w.map_yaml);
-  if (!loaded) throw CliError(loaded.error().message);
-  for (const std::string& warn : loaded->yaml.warnings) std::fprintf(stderr, "warning: %s\n", warn.c_str());
   mapping::ExtractParams ep;
   ep.unknown_is_wall = w.unknown_is_wall;
-  auto extracted = mapping::extractWalls(loaded->grid, ep);
-  if (!extracted) throw CliError(w.map_yaml + ": " + extracted.error().message);
-  auto m = mapping::toWallMap(*extracted);
-  if (!m) throw CliError(w.map_yaml + ": " + m.error().message);
-  auto grid = std::make_shared<const core::OccupancyGrid>(std::move(loaded->grid));
-  const double occupied = ep.occupied_above;
-  auto solid = [grid, occupied](core::Vec2 p) {  // p in the map frame (no --transform in run)
-    const double c = std::cos(grid->origin.yaw), s = std::sin(grid->origin.yaw);
-    const double dx = p.x() - grid->origin.x, dy = p.y() - grid->origin.y;
-    const double gx = (c * dx + s * dy) / grid->resolution,
-                 gy = (-s * dx + c * dy) / grid->resolution;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < grid->width && gy < grid->height)) return false;
-    return grid->at(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy)) > occupied;
-  };
-  return {std::move(m).value(), solid};
+  std::vector<std::string> warnings;
+  core::OccupancyGrid grid;
+  auto m = mapping::loadMapAsWalls(w.map_yaml, ep, 1.0, &warnings, &grid);
+  if (!m) throw CliError(m.error().message);
+  for (const std::string& warn : warnings) std::fprintf(stderr, "warning: %s\n", warn.c_str());
+  // p in the map frame (no --transform in run)
+  return {std::move(m).value(), sim::occupiedCells(std::move(grid), ep.occupied_above)};
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ std::string xy(const core::Vec2& p) {
 }
 
 // Automatic start/goal pairs of the source (may be empty).
-core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls, bool need_auto) {
+core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls, bool need_auto,
+                                      const sim::SolidFn& solid) {
   const int n = static_cast<int>(c.robots.size());
   const double r = std::max_element(c.robots.begin(), c.robots.end(), [](const auto& a, const auto& b) {
                      return a.radius < b.radius;
@@ -38,12 +39,15 @@ core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls,
     s.walls = std::move(walls);
     return s;
   }
-  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, r);
+  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, r, std::nullopt, solid);
   if (!s) return core::makeError(c.source + ": automatic robot starts on " + name + ": " + s.error().message);
   return s;
 }
 
-core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::string>& warnings) {
+// The walls of world.walls / world.map; for a map also its occupied cells as
+// solid (the walls are only their outlines: no robot starts inside them).
+core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::string>& warnings,
+                                      sim::SolidFn& solid) {
   if (!c.world.walls_file.empty()) {
     auto m = core::loadWallsFile(c.world.walls_file);
     if (!m) return core::makeError(c.source + ": world.walls: " + m.error().message);
@@ -51,12 +55,14 @@ core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::str
   }
   mapping::ExtractParams ep;
   ep.unknown_is_wall = c.world.unknown_is_wall;
-  auto m = mapping::loadMapAsWalls(c.world.map_yaml, ep, 1.0, &warnings);
+  core::OccupancyGrid grid;
+  auto m = mapping::loadMapAsWalls(c.world.map_yaml, ep, 1.0, &warnings, &grid);
   if (!m) return core::makeError(c.source + ": world.map: " + m.error().message);
+  solid = sim::occupiedCells(std::move(grid), ep.occupied_above);
   return m;
 }
 
-core::Result<void> checkStarts(const WorldConfig& c, const BuiltWorld& w) {
+core::Result<void> checkStarts(const WorldConfig& c, const BuiltWorld& w, const sim::SolidFn& solid) {
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     const std::string key = c.source + ": robots[" + std::to_string(i) + "].start";
     const core::Vec2 p = w.starts[i].position();
@@ -68,6 +74,7 @@ core::Result<void> checkStarts(const WorldConfig& c, const BuiltWorld& w) {
     if (!w.walls.pointClear(p, r)) {
       return core::makeError(key + " " + xy(p) + " lies in or within the robot radius of a wall");
     }
+    if (solid && solid(p)) return core::makeError(key + " " + xy(p) + " lies inside an occupied cell of the map");
     for (std::size_t j = 0; j < i; ++j) {
       if (core::dist(p, w.starts[j].position()) < r + c.robots[j].radius) {
         return core::makeError(key + " " + xy(p) + " overlaps robots[" + std::to_string(j) + "] (" +
@@ -85,12 +92,13 @@ core::Result<BuiltWorld> buildWorld(const WorldConfig& c) {
   const bool need_auto = std::any_of(c.robots.begin(), c.robots.end(), [](const auto& r) { return !r.start; });
   core::WallMap walls{core::Box{}};
   std::vector<std::string> warnings;
+  sim::SolidFn solid;
   if (c.world.scenario.empty()) {
-    auto m = loadWalls(c, warnings);
+    auto m = loadWalls(c, warnings, solid);
     if (!m) return m.error();
     walls = std::move(m).value();
   }
-  auto s = automatic(c, std::move(walls), need_auto);
+  auto s = automatic(c, std::move(walls), need_auto, solid);
   if (!s) return s.error();
   BuiltWorld w;
   w.warnings = std::move(warnings);
@@ -115,7 +123,7 @@ core::Result<BuiltWorld> buildWorld(const WorldConfig& c) {
     w.starts.push_back(start);
     w.goals.push_back(goal);
   }
-  if (auto ok = checkStarts(c, w); !ok) return ok.error();
+  if (auto ok = checkStarts(c, w, solid); !ok) return ok.error();
   return w;
 }
 

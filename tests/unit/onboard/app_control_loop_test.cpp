@@ -230,7 +230,8 @@ TEST_F(ControlLoopTest, MalformedCanEStopIsCountedAndLatches) {
 
 // Graded link loss, short gap: the wheels reach zero by central_timeout
 // after the last heartbeat (the ramp starts no earlier than its own
-// deadline), no EStop frame, no latch, and driving resumes by itself.
+// deadline), then the controllers get an EStop frame; no latch, and driving
+// resumes by itself.
 TEST_F(ControlLoopTest, CentralGapStopsByTheTimeoutAndResumes) {
   start();
   feedFor(0.6);
@@ -251,7 +252,11 @@ TEST_F(ControlLoopTest, CentralGapStopsByTheTimeoutAndResumes) {
   ASSERT_LT(slow, bus_.count());
   ASSERT_LT(z, bus_.count()) << "no zero wheel command during the gap";
   EXPECT_GE(bus_.at(slow).t, last_hb + sp.central_timeout - sp.central_stop_ramp) << "slowed down early";
-  EXPECT_EQ(firstEStop(mark), bus_.count()) << "a short gap must not send an EStop frame";
+  // The controllers get an EStop only once the command is zero (the host
+  // does not latch; the release follows the heartbeats).
+  const std::size_t e = firstEStop(mark);
+  ASSERT_LT(e, bus_.count()) << "no EStop frame once the ramp reached zero";
+  EXPECT_GE(bus_.at(e).t, bus_.at(z).t) << "EStop frame before the ramp reached zero";
   const double zero_after = bus_.at(z).t - last_hb;
   std::printf("central gap: first zero wheel command %.3f ms after the last heartbeat "
               "(bound %.0f ms), slowing from %.3f ms\n",

@@ -97,10 +97,9 @@ Outcome runSil(can::Profile profile) {
 }
 
 void check(const Outcome& o) {
-  // Short gap: wheel commands are zero by 150 ms after the last heartbeat;
-  // the simulated wheels (first order, tau 0.08 s, no e-stop brake: the
-  // controller is not e-stopped) come to rest a few tau later; driving
-  // resumes unlatched.
+  // Short gap: wheel commands are zero by 150 ms after the last heartbeat,
+  // and then the controllers get an EStop (the host does not latch);
+  // driving resumes unlatched when the heartbeats return.
   EXPECT_GT(o.gap_speed_before, 0.3);
   EXPECT_FALSE(o.gap_latched);
   const double last_hb = kGap1 - 0.02;

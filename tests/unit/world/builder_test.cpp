@@ -93,6 +93,55 @@ TEST(WorldBuilder, OverlappingStartsAndOutsideStartsAreErrors) {
       << w.error().message;
 }
 
+// A 100 x 100-cell map at 0.1 m (10 x 10 m), occupied except the square of cells
+// [free_from, free_to)^2 (walls are the outlines of the occupied region).
+std::string writeSolidMap(const std::string& name, int free_from, int free_to) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream pgm(dir + "/" + name + ".pgm", std::ios::binary);
+    pgm << "P5\n100 100\n255\n";
+    for (int y = 0; y < 100; ++y) {
+      for (int x = 0; x < 100; ++x) {
+        const bool free = x >= free_from && x < free_to && y >= free_from && y < free_to;
+        pgm.put(static_cast<char>(free ? 254 : 0));
+      }
+    }
+  }
+  const std::string yaml = dir + "/" + name + ".yaml";
+  std::ofstream(yaml) << "image: " << name << ".pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"
+                      << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  return yaml;
+}
+
+TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
+  WorldConfig c;
+  c.source = "test.yaml";
+  for (int i = 1; i <= 2; ++i) {
+    RobotParams r;
+    r.name = "robot" + std::to_string(i);
+    c.robots.push_back(r);
+  }
+  c.world.map_yaml = writeSolidMap("solid_all", 0, 0);  // every cell occupied
+  const auto none = buildWorld(c);
+  EXPECT_FALSE(none.ok()) << "robots were placed in an all-occupied map";
+  c.world.map_yaml = writeSolidMap("solid_room", 10, 50);  // a free 4 x 4 m room
+  const auto w = buildWorld(c);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  for (const core::Pose2& p : w->starts) {
+    EXPECT_GT(p.x, 1.0);
+    EXPECT_LT(p.x, 5.0);
+    EXPECT_GT(p.y, 1.0);
+    EXPECT_LT(p.y, 5.0);
+  }
+  // An explicit start in the solid (clear of every outline) is refused too.
+  c.robots[0].start = core::Pose2{7.5, 7.5, 0.0};
+  c.robots[1].start = core::Pose2{3.0, 3.0, 0.0};
+  const auto inside = buildWorld(c);
+  ASSERT_FALSE(inside.ok());
+  EXPECT_NE(inside.error().message.find("robots[0].start"), std::string::npos) << inside.error().message;
+  EXPECT_NE(inside.error().message.find("occupied cell"), std::string::npos) << inside.error().message;
+}
+
 TEST(WorldBuilder, MissingWallsFileIsAnErrorNamingTheKey) {
   WorldConfig c = boxConfig();
   c.world.walls_file = "/nonexistent/x.walls";
