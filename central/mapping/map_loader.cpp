@@ -65,7 +65,9 @@ void fillGrey(const MapImage& img, const PixelRule& rule, core::OccupancyGrid& g
   for (std::uint32_t row = 0; row < img.height; ++row) {
     const std::uint16_t* src = img.samples.data() + std::size_t{row} * img.width;
     std::int8_t* dst = g.data.data() + std::size_t{img.height - 1 - row} * img.width;
-    for (std::uint32_t x = 0; x < img.width; ++x) dst[x] = lut.empty() ? level(src[x]) : lut[src[x]];
+    for (std::uint32_t x = 0; x < img.width; ++x) {
+      dst[x] = lut.empty() ? level(src[x]) : lut[src[x]];
+    }
   }
 }
 

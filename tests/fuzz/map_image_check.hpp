@@ -52,14 +52,18 @@ inline void checkMapImage(const std::uint8_t* data, std::size_t size, std::uint6
   mapping::ImageLimits limits;
   limits.max_side = 256;
   limits.max_pixels = max_pixels;
-  const auto grid = mapping::gridFromImageBytes(std::span(data + 1, size - 1), yaml, "fuzz.pgm", limits);
+  const auto grid =
+      mapping::gridFromImageBytes(std::span(data + 1, size - 1), yaml, "fuzz.pgm", limits);
   if (!grid) {
-    fuzzCheck(grid.error().message.find("fuzz.pgm") != std::string::npos, "image error does not name the source");
+    fuzzCheck(grid.error().message.find("fuzz.pgm") != std::string::npos,
+              "image error does not name the source");
     return;
   }
-  fuzzCheck(grid->data.size() == std::size_t{grid->width} * grid->height, "grid size != width * height");
+  fuzzCheck(grid->data.size() == std::size_t{grid->width} * grid->height,
+            "grid size != width * height");
   fuzzCheck(grid->width > 0 && grid->height > 0, "accepted an empty image");
-  for (const std::int8_t v : grid->data) fuzzCheck(v >= -1 && v <= 100, "grid value outside -1..100");
+  for (const std::int8_t v : grid->data)
+    fuzzCheck(v >= -1 && v <= 100, "grid value outside -1..100");
   checkExtractedWalls(*grid, flags);
 }
 

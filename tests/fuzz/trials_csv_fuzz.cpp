@@ -45,7 +45,8 @@ struct MemFile {
     fuzzCheck(ftruncate(fd, 0) == 0, "ftruncate failed (harness)");
     std::size_t done = 0;
     while (done < bytes.size()) {
-      const ssize_t n = pwrite(fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(done));
+      const ssize_t n =
+          pwrite(fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(done));
       fuzzCheck(n > 0, "pwrite failed (harness)");
       done += static_cast<std::size_t>(n);
     }
@@ -58,7 +59,8 @@ bool namesAColumn(const std::string& msg) {
   if (msg.rfind(prefix, 0) != 0) return false;
   const std::string col = msg.substr(prefix.size());
   const std::string header = "," + csvHeader() + ",";
-  return !col.empty() && col.find(',') == std::string::npos && header.find("," + col + ",") != std::string::npos;
+  return !col.empty() && col.find(',') == std::string::npos &&
+         header.find("," + col + ",") != std::string::npos;
 }
 
 void checkRoundTrip(const TrialRow& row) {
@@ -110,7 +112,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     fuzzCheck(dropped == (!text.empty() && text.back() != '\n'), "partial last line misreported");
     if (lines.complete > 0) {
-      fuzzCheck(text.substr(0, csvHeader().size() + 1) == csvHeader() + "\n", "accepted a file without the header");
+      fuzzCheck(text.substr(0, csvHeader().size() + 1) == csvHeader() + "\n",
+                "accepted a file without the header");
     }
     fuzzCheck(rows->size() == lines.rows, "row count != non-empty complete lines after the header");
     for (const TrialRow& r : *rows) checkRoundTrip(r);

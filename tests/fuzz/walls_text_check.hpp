@@ -24,7 +24,8 @@ inline void checkWallsText(const std::uint8_t* data, std::size_t size, double ce
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto map = parseWalls(text, "fuzz.walls", cell_size);
   if (!map) {
-    fuzzCheck(map.error().message.rfind("fuzz.walls:", 0) == 0, "walls error does not name the source");
+    fuzzCheck(map.error().message.rfind("fuzz.walls:", 0) == 0,
+              "walls error does not name the source");
     return;
   }
   const std::string out = formatWalls(*map);
