@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
                    " ms, missed slots " + std::to_string(st.dropped()) + "; plans " +
                    std::to_string(c.plans_published.load()) + ", deltas " + std::to_string(c.deltas.load()) +
                    ", rejected samples " + std::to_string(c.rejected.load()));
-  fleet::log::info((*server)->deltaLogSummary());
+  fleet::log::info((*server)->deltaLogSummary() + "; heap trims " + std::to_string(c.heap_trims.load()) +
+                   " (longest " + std::to_string(c.heap_trim_max_us.load()) + " us)");
   server->reset();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   fleet::log::info("stopped in " + std::to_string(static_cast<int>(ms)) + " ms");

@@ -1,5 +1,7 @@
 #include "central/fleet/server.hpp"
 
+#include <malloc.h>
+
 #include <ctime>
 
 #include "central/fleet/fleet_ingest.hpp"
@@ -222,6 +224,21 @@ void FleetServer::runIngest() {
   }
 }
 
+void FleetServer::trimHeap() {
+  // The live heap stays flat, but glibc keeps the pages of freed chunks in the
+  // middle of its per-thread arenas (map grids of ~1-2 MB, several copies per
+  // sample, freed in other threads than they came from): RSS grew ~0.4-0.8
+  // MB/min. malloc_trim(0) hands those pages back (docs/RELIABILITY.md "Soak").
+  const auto t0 = std::chrono::steady_clock::now();
+  (void)malloc_trim(0);
+  const auto us = static_cast<std::uint64_t>(
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  counters_.heap_trims.fetch_add(1, std::memory_order_relaxed);
+  if (us > counters_.heap_trim_max_us.load(std::memory_order_relaxed)) {
+    counters_.heap_trim_max_us.store(us, std::memory_order_relaxed);  // heartbeat thread only writes it
+  }
+}
+
 void FleetServer::runHeartbeat() {
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / config_.rates.heartbeat_hz));
@@ -243,7 +260,12 @@ void FleetServer::runHeartbeat() {
     ++hb.seq;
   };
   auto next = clock::now();
+  auto last_trim = next;
   for (;;) {
+    if (clock::now() - last_trim >= kHeapTrimPeriod) {
+      trimHeap();
+      last_trim = clock::now();
+    }
     send();
     next += period;
     if (clock::now() > next) next = clock::now();  // late: no burst of catch-up beats

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -51,6 +52,8 @@ struct ServerCounters {
   std::atomic<std::uint64_t> coord_published{0};
   std::atomic<std::uint64_t> heartbeats{0};
   std::atomic<std::uint64_t> goal_errors{0};
+  std::atomic<std::uint64_t> heap_trims{0};        ///< malloc_trim calls (heartbeat thread)
+  std::atomic<std::uint64_t> heap_trim_max_us{0};  ///< the longest one [us]
 };
 
 struct CoordLoop;  // coordinator-thread state (server_plan.cpp)
@@ -90,6 +93,9 @@ class FleetServer {
   void runPlanner(const ThreadSpec& spec, std::size_t worker);
   void runCoord();
   void runHeartbeat();
+  /// Heartbeat thread, every kHeapTrimPeriod: malloc_trim(0), timed.
+  void trimHeap();
+  static constexpr std::chrono::seconds kHeapTrimPeriod{30};
 
   // server_rx.cpp
   void onPose(std::size_t i);

@@ -11,7 +11,8 @@
 //   (plan-w<k>)                   (pool: the robots i with i % N == k)
 //   coord             kCoord      King/flee/push at control_hz, /<r>/coord, its slot deadline, stop
 //                                 wall + King markers
-//   heartbeat         kHeartbeat  /central/heartbeat at heartbeat_hz        its slot deadline, stop
+//   heartbeat         kHeartbeat  /central/heartbeat at heartbeat_hz,       its slot deadline, stop
+//                                 malloc_trim(0) every 30 s
 // Size: planners (robots, or threads.planner_workers) + 4, at most
 // threads.max_threads (validated in config.cpp).
 #pragma once
