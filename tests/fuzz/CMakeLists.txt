@@ -82,12 +82,12 @@ if(TARGET pecman::world)
   pecman_add_fuzz_target(world_config SOURCES world_config_fuzz.cpp DEPS pecman::world)
 endif()
 if(TARGET pecman::sim_app)
-  # The campaign's trials.csv reader. trial_table.cpp needs only pecman::core,
+  # The campaign's trials.csv reader. trial_table.cpp needs only pecman::core (and infra),
   # so it is compiled into the target (coverage-instrumented with it) instead
   # of linking the whole campaign runner (pecman::sim_app: simulator, corridor,
   # OpenCV) for one file.
   pecman_add_fuzz_target(trials_csv SOURCES trials_csv_fuzz.cpp ${PROJECT_SOURCE_DIR}/tools/sim/campaign/trial_table.cpp
-                         DEPS pecman::core)
+                         DEPS pecman::core pecman::infra)
 endif()
 
 # `pecman fuzz` itself (tools/lib/cmd-fuzz.sh) with fake fuzzers: a finding or

@@ -268,8 +268,9 @@ void latency(Probe& p) {
 }
 
 // Graded link loss: a heartbeat gap shorter than central_grace brings the
-// wheels to zero by central_timeout, sends no EStop frame, and the robot
-// drives again by itself when heartbeats return (no reset).
+// wheels to zero by central_timeout, then EStops the controllers (the host
+// does not latch), and the robot drives again by itself when heartbeats
+// return (no reset).
 void centralGap(Probe& p) {
   const SupervisorParams& sp = p.cfg.control.supervisor;
   const std::size_t m = p.mark();
@@ -286,12 +287,18 @@ void centralGap(Probe& p) {
   p.metric("central_gap_zero_after_deadline_s", lat);
   p.note(fmt("central_gap: zero-velocity frame %.3f ms after last heartbeat + central_timeout", lat * 1e3));
   if (lat > p.opt.slack) p.fail(fmt("central_gap: zero velocity %.1f ms after its deadline (slack %.0f ms)", lat * 1e3, p.opt.slack * 1e3));
+  // The controllers get an EStop (not latched on the host) only once the
+  // controlled stop has ramped to zero.
+  bool estop_after_zero = false;
   for (std::size_t i = m; i < p.commands.size(); ++i) {
-    if (p.commands[i].estop_frame) {
-      p.fail("central_gap: an EStop frame during a short gap (must be a controlled, non-latching stop)");
+    if (!p.commands[i].estop_frame) continue;
+    if (i < z) {
+      p.fail("central_gap: an EStop frame before the controlled stop reached zero");
       break;
     }
+    estop_after_zero = true;
   }
+  if (!estop_after_zero) p.fail("central_gap: no EStop frame once the controlled stop reached zero");
   p.send_hb = true;
   const double t_back = p.now();
   if (!p.runUntil([&] { return p.moving(0.2); }, 3.0 + p.opt.slack)) {

@@ -254,9 +254,15 @@ TEST_F(ControlLoopTest, CentralGapStopsByTheTimeoutAndResumes) {
   EXPECT_GE(bus_.at(slow).t, last_hb + sp.central_timeout - sp.central_stop_ramp) << "slowed down early";
   // The controllers get an EStop only once the command is zero (the host
   // does not latch; the release follows the heartbeats).
+  std::size_t last_moving = mark;  // the last non-zero wheel command before z
+  for (std::size_t i = mark; i < z; ++i) {
+    const auto w = native::decodeWheelCommand(bus_.at(i).f);
+    if (w && (w->left != 0.0 || w->right != 0.0)) last_moving = i;
+  }
   const std::size_t e = firstEStop(mark);
   ASSERT_LT(e, bus_.count()) << "no EStop frame once the ramp reached zero";
-  EXPECT_GE(bus_.at(e).t, bus_.at(z).t) << "EStop frame before the ramp reached zero";
+  EXPECT_GT(e, last_moving) << "EStop frame before the ramp reached zero";
+  EXPECT_LE(e, z + 1) << "no EStop frame with the first zero command";
   const double zero_after = bus_.at(z).t - last_hb;
   std::printf("central gap: first zero wheel command %.3f ms after the last heartbeat "
               "(bound %.0f ms), slowing from %.3f ms\n",
@@ -277,13 +283,15 @@ TEST_F(ControlLoopTest, CentralLossBeyondGraceLatchesAtItsDeadline) {
   const double last_hb = ch_.central_t.load();
   const std::size_t mark = bus_.count();
   feedFor(cfg_.control.supervisor.central_grace + 0.3, /*heartbeat=*/false);
-  const std::size_t e = firstEStop(mark);
-  ASSERT_LT(e, bus_.count());
+  // The controllers are e-stopped on the wire from the ramp's zero on (not
+  // latched); the host latches only once the grace has expired.
+  ASSERT_LT(firstEStop(mark), bus_.count());
   const double due = last_hb + cfg_.control.supervisor.central_grace;
-  EXPECT_GE(bus_.at(e).t, due) << "latched before the grace expired";
   const StatusSnapshot s = status();
+  ASSERT_TRUE(s.estop.latched);
+  EXPECT_GE(s.estop.since, due) << "latched before the grace expired";
   EXPECT_EQ(s.estop.first_reason, static_cast<std::uint32_t>(kReasonCentralLost));
-  std::printf("central lost -> EStop frame %.3f ms after the grace deadline\n", (bus_.at(e).t - due) * 1e3);
+  std::printf("central lost -> latched %.3f ms after the grace deadline\n", (s.estop.since - due) * 1e3);
   // Heartbeats back: still latched, no velocity.
   const std::size_t after = bus_.count();
   feedFor(0.6);

@@ -71,7 +71,10 @@ TEST_F(ControlCoreTest, CentralGapIsAControlledStopThatResumes) {
     const TickOutput& out = core_.step(t);
     EXPECT_FALSE(out.estop.active) << t;
     EXPECT_FALSE(out.estop.latched) << t;
-    for (const can::CanFrame& f : out.frames) EXPECT_FALSE(native::decodeEStop(f)) << t;
+    // The controllers get an EStop (not latched here) only once the ramp is at zero.
+    bool estop_frame = false;
+    for (const can::CanFrame& f : out.frames) estop_frame |= native::decodeEStop(f).has_value();
+    EXPECT_EQ(estop_frame, out.estop.link_scale <= 0.0) << t;
     EXPECT_LE(out.cmd.v, prev_v + 1e-12) << t;  // never speeds up during the gap
     prev_v = out.cmd.v;
     if (t - t_last >= sp.central_timeout) {
@@ -91,6 +94,14 @@ TEST_F(ControlCoreTest, CentralGapIsAControlledStopThatResumes) {
     feed(t);
     const TickOutput& out = core_.step(t);
     EXPECT_FALSE(out.estop.active);
+    if (i == 0) {  // the first tick with the link back releases the controllers
+      bool released = false;
+      for (const can::CanFrame& f : out.frames) {
+        const auto e = native::decodeEStop(f);
+        released |= e && !e->active;
+      }
+      EXPECT_TRUE(released);
+    }
     EXPECT_LE(out.cmd.v, 0.8 * 0.02 * (i + 1) + 1e-9) << i;  // max_accel from zero
   }
   EXPECT_GT(core_.last().cmd.v, 0.3);

@@ -102,7 +102,8 @@ std::string writeSolidMap(const std::string& name, int free_from, int free_to) {
     pgm << "P5\n100 100\n255\n";
     for (int y = 0; y < 100; ++y) {
       for (int x = 0; x < 100; ++x) {
-        const bool free = x >= free_from && x < free_to && y >= free_from && y < free_to;
+        const int row = 99 - y;  // PGM rows run top-down, map y bottom-up
+        const bool free = x >= free_from && x < free_to && row >= free_from && row < free_to;
         pgm.put(static_cast<char>(free ? 254 : 0));
       }
     }
