@@ -53,37 +53,52 @@ core::LaserScan scanFrom(const core::WallMap& walls, const Pose2& sensor) {
   return s;
 }
 
+// A follower at 1 m/s (with or without the guard) driven closed-loop: 50 Hz
+// control, 10 Hz scans of `walls`, unicycle integration of the raw command.
+struct Rig {
+  explicit Rig(bool guarded) : f(params()), guard(guardParams()) {
+    if (guarded) f.setGuard(&guard);
+  }
+  static FollowerParams params() {
+    FollowerParams fp;
+    fp.desired_speed = 1.0;
+    return fp;
+  }
+  static ClearanceParams guardParams() {
+    ClearanceParams cp;
+    cp.body_radius = kRadius;
+    return cp;
+  }
+  FollowOutput tick(int k, const core::WallMap& walls, Pose2& pose, double v, const core::CoordCommand& cmd) {
+    const double dt = 0.02, t = k * dt;
+    if (k % 5 == 0) guard.setScan(t, scanFrom(walls, pose), pose);
+    guard.prepare(t, pose.position(), 2.0);
+    const FollowOutput out = f.step(pose, v, cmd);
+    pose.x += out.cmd.v * std::cos(pose.yaw) * dt;
+    pose.y += out.cmd.v * std::sin(pose.yaw) * dt;
+    pose.yaw = Pose2::normalizeAngle(pose.yaw + out.cmd.w * dt);
+    return out;
+  }
+  PathFollower f;
+  ClearanceGuard guard;
+};
+
 struct Drive {
   double min_clearance = std::numeric_limits<double>::infinity();  // body edge to nearest wall
   bool reached = false;
 };
 
-// 50 Hz control, 10 Hz scans, unicycle integration of the raw command.
 Drive drive(bool guarded) {
   const core::WallMap walls = postWalls();
-  FollowerParams fp;
-  fp.desired_speed = 1.0;
-  PathFollower f(fp);
-  ClearanceParams cp;
-  cp.body_radius = kRadius;
-  ClearanceGuard guard(cp);
-  if (guarded) f.setGuard(&guard);
-  const auto path = cornerPath();
-  EXPECT_TRUE(f.setPath(path).ok());
+  Rig rig(guarded);
+  EXPECT_TRUE(rig.f.setPath(cornerPath()).ok());
   Pose2 pose{-3.0, -kPathClearance, 0.0};
   Drive run;
   double v = 0.0;
-  const double dt = 0.02;
   for (int k = 0; k < 1500 && !run.reached; ++k) {
-    const double t = k * dt;
-    if (k % 5 == 0) guard.setScan(t, scanFrom(walls, pose), pose);
-    guard.prepare(t, pose.position(), 2.0);
-    const FollowOutput out = f.step(pose, v, core::CoordCommand{});
+    const FollowOutput out = rig.tick(k, walls, pose, v, core::CoordCommand{});
     run.reached = out.status == FollowStatus::kGoalReached;
     v = out.cmd.v;
-    pose.x += out.cmd.v * std::cos(pose.yaw) * dt;
-    pose.y += out.cmd.v * std::sin(pose.yaw) * dt;
-    pose.yaw = Pose2::normalizeAngle(pose.yaw + out.cmd.w * dt);
     run.min_clearance = std::min(run.min_clearance, walls.nearestWallDistance(pose.position()) - kRadius);
   }
   return run;
@@ -127,26 +142,14 @@ TEST(ClearanceGuard, WithoutAFreshScanTheFollowerIsUnchanged) {
 double fleeIntoWall(bool guarded) {
   core::WallMap walls(core::Box{Vec2(-3.0, -3.0), Vec2(3.0, 3.0)}, 0.5);
   EXPECT_TRUE(walls.addWall(core::Segment{Vec2(1.0, -2.0), Vec2(1.0, 2.0)}).ok());
-  FollowerParams fp;
-  fp.desired_speed = 1.0;
-  PathFollower f(fp);
-  ClearanceParams cp;
-  cp.body_radius = kRadius;
-  ClearanceGuard guard(cp);
-  if (guarded) f.setGuard(&guard);
+  Rig rig(guarded);
   core::CoordCommand flee;
   flee.mode = core::CoordMode::kFlee;
   flee.target = Vec2(2.5, 0.0);
   Pose2 pose{0.0, 0.0, 0.0};
   double min_clearance = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 150; ++k) {
-    const double t = k * 0.02;
-    if (k % 5 == 0) guard.setScan(t, scanFrom(walls, pose), pose);
-    guard.prepare(t, pose.position(), 2.0);
-    const FollowOutput out = f.step(pose, 0.0, flee);
-    pose.x += out.cmd.v * std::cos(pose.yaw) * 0.02;
-    pose.y += out.cmd.v * std::sin(pose.yaw) * 0.02;
-    pose.yaw = Pose2::normalizeAngle(pose.yaw + out.cmd.w * 0.02);
+    rig.tick(k, walls, pose, 0.0, flee);
     min_clearance = std::min(min_clearance, walls.nearestWallDistance(pose.position()) - kRadius);
   }
   return min_clearance;
