@@ -43,7 +43,7 @@
 namespace pecman::onboard {
 
 struct ClearanceParams {
-  bool enabled = true;
+  bool enabled = false;          ///< off by default: see docs/ONBOARD.md (measured cost)
   double body_radius = 0.5;      ///< [m] the robot's disc (robot.radius)
   double margin = 0.10;          ///< [m] wanted clearance beyond the body
   double horizon = 0.5;          ///< [s] the commanded arc checked this far ahead

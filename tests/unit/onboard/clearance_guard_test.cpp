@@ -66,6 +66,7 @@ struct Rig {
   }
   static ClearanceParams guardParams() {
     ClearanceParams cp;
+    cp.enabled = true;
     cp.body_radius = kRadius;
     return cp;
   }
@@ -121,7 +122,7 @@ TEST(ClearanceGuard, WithoutAFreshScanTheFollowerIsUnchanged) {
   const core::WallMap walls = postWalls();
   FollowerParams fp;
   PathFollower plain(fp), guarded(fp);
-  ClearanceGuard guard(ClearanceParams{});
+  ClearanceGuard guard(Rig::guardParams());
   guarded.setGuard(&guard);
   const auto path = cornerPath();
   ASSERT_TRUE(plain.setPath(path).ok());
@@ -166,7 +167,7 @@ TEST(ClearanceGuard, MotionAwayFromAWallIsNotHeld) {
   FollowerParams fp;
   fp.desired_speed = 1.0;
   PathFollower f(fp);
-  ClearanceGuard guard(ClearanceParams{});
+  ClearanceGuard guard(Rig::guardParams());
   f.setGuard(&guard);
   const Pose2 pose{0.0, 0.0, M_PI};  // back to the wall, 2 cm from touching it
   guard.setScan(0.0, scanFrom(walls, pose), pose);
@@ -179,6 +180,7 @@ TEST(ClearanceGuard, MotionAwayFromAWallIsNotHeld) {
 
 TEST(ClearanceGuard, LargeScansAreDecimatedIntoTheFixedBuffer) {
   ClearanceParams cp;
+  cp.enabled = true;
   cp.max_points = 100;
   ClearanceGuard guard(cp);
   core::LaserScan s;
@@ -192,6 +194,19 @@ TEST(ClearanceGuard, LargeScansAreDecimatedIntoTheFixedBuffer) {
   s.ranges.assign(1000, std::numeric_limits<float>::quiet_NaN());
   guard.setScan(0.0, s, Pose2{});
   EXPECT_EQ(guard.points(), 0u);
+}
+
+TEST(ClearanceGuard, OffByDefaultAndThenKeepsNoPoints) {
+  ClearanceGuard guard(ClearanceParams{});
+  core::LaserScan s;
+  s.angle_increment = 0.01;
+  s.range_min = 0.1;
+  s.range_max = 5.0;
+  s.ranges.assign(100, 1.0f);
+  guard.setScan(0.0, s, Pose2{});
+  guard.prepare(0.0, Vec2(0.0, 0.0), 2.0);
+  EXPECT_EQ(guard.points(), 0u);
+  EXPECT_FALSE(guard.active());
 }
 
 TEST(ClearanceGuard, ParamsAreValidated) {
