@@ -29,7 +29,10 @@ void ClearanceGuard::setScan(double t, const core::LaserScan& scan, const core::
   if (!p_.enabled) return;
   scan_t_ = t;
   std::size_t valid = 0;
-  const auto ok = [&scan](float r) { return std::isfinite(r) && r >= scan.range_min && r <= scan.range_max; };
+  const auto ok = [&scan](float r) {
+    const double d = r;
+    return std::isfinite(d) && d >= scan.range_min && d <= scan.range_max;
+  };
   for (const float r : scan.ranges) valid += ok(r) ? 1 : 0;
   // Keep every k-th valid return so at most max_points remain.
   const std::size_t k = valid == 0 ? 1 : (valid + pts_.size() - 1) / pts_.size();
