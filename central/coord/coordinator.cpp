@@ -139,6 +139,9 @@ core::Result<StepReport> Coordinator::step(const Input& in, std::span<core::Coor
     ids_.resize(n);
     for (std::size_t i = 0; i < n; ++i) ids_[i] = in.agents[i].id;
     flee_dir_.assign(n, Vec2(0.0, 0.0));
+    stall_s_.assign(n, 0.0);
+    yield_to_.assign(n, -1);
+    yield_s_.assign(n, 0.0);
   }
 
   StepReport rep;
@@ -155,9 +158,11 @@ core::Result<StepReport> Coordinator::step(const Input& in, std::span<core::Coor
   const Motion m = kingMotion(king, in.dt);
   buildTube(king);
   pushed_.assign(n, 0);
+  pushed_to_.resize(n);
   resolvePushes(in, k, m, out, rep);
   planFlees(in, k, out, rep);
   inheritFlees(in, k, out, rep);
+  resolveStandoffs(in, k, out, rep);
   king_next_ = out[k].mode == core::CoordMode::kKing ? m.to : king.pos;
   guardMotions(in, out, rep);
   for (std::size_t i = 0; i < n; ++i) {

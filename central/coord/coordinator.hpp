@@ -25,7 +25,11 @@
 //                   predicted next position would overlap (and close in on)
 //                   another agent's holds instead.
 //   Far from it     kFollow: its own path, other robots as dynamic obstacles
-//                   (the planner's job).
+//                   (the planner's job). Two followers that stand each
+//                   other off (close, both stalled for standoff_s) are
+//                   resolved like a King meeting: the lower priority one
+//                   flees out of the other's path, then holds, until the
+//                   other has passed.
 // The layer changes positions/targets only; it never touches a planning
 // tree (a pushed agent's planner replans from where it ends up).
 //
@@ -103,6 +107,10 @@ class Coordinator {
   Vec2 nextPosition(const Input& in, int i, const core::CoordCommand& c) const;
   void guardMotions(const Input& in, std::span<core::CoordCommand> out, StepReport& rep);
 
+  // standoff.cpp
+  void resolveStandoffs(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
+  int indexOf(const Input& in, int id) const;
+
   Params params_;
   core::Rng rng_;
   int king_id_ = -1;
@@ -110,12 +118,16 @@ class Coordinator {
   // the ids change): the last flee direction (hysteresis).
   std::vector<int> ids_;
   std::vector<Vec2> flee_dir_;
+  std::vector<double> stall_s_;  // how long it has moved slower than stall_speed [s]
+  std::vector<int> yield_to_;    // id of the follower it yields to (-1: none)
+  std::vector<double> yield_s_;  // how long it has been yielding [s]
   // scratch
   std::vector<Vec2> tube_;       // the King's path ahead (King position first)
   std::vector<Move> chain_;
   std::vector<int> ties_;
   std::vector<int> blockers_;
   std::vector<char> pushed_;     // per agent: displaced by a push this step
+  std::vector<Vec2> pushed_to_;  // per agent: where that push puts it
   std::vector<Vec2> next_;       // predicted positions after this step
   Vec2 king_next_{0.0, 0.0};     // the King's predicted position (its own if it waits)
 };

@@ -31,6 +31,10 @@ core::Result<void> Params::validate() const {
   if (inherit_rounds < 0 || inherit_rounds > 64) {
     return bad("inherit_rounds", "must be in 0..64", inherit_rounds);
   }
+  if (!positive(standoff_radius)) return bad("standoff_radius", "must be > 0 metres", standoff_radius);
+  if (!nonNegative(standoff_s)) return bad("standoff_s", "must be >= 0 seconds (0: off)", standoff_s);
+  if (!positive(stall_speed)) return bad("stall_speed", "must be > 0 m/s", stall_speed);
+  if (!positive(standoff_max_s)) return bad("standoff_max_s", "must be > 0 seconds", standoff_max_s);
   if (!std::isfinite(weights.criticality)) {
     return bad("weights.criticality", "must be finite", weights.criticality);
   }

@@ -55,6 +55,18 @@ struct Params {
   /// would overlap another agent's: a last-moment safety stop on top of the
   /// planner's dynamic-obstacle avoidance.
   bool guard_followers = true;
+  /// Standoff between two followers (both beyond the King's flee radius,
+  /// e.g. face to face in a doorway, each stopped by the other): two active
+  /// following agents whose centres are closer than standoff_radius and that
+  /// have both moved slower than stall_speed for standoff_s seconds. The one
+  /// with the lower priority yields to the other as it would to the King
+  /// (flees out of its path, then holds) until the other is farther than
+  /// 2 * standoff_radius or standoff_max_s has passed. standoff_s = 0
+  /// switches this off.
+  double standoff_radius = 2.0;
+  double standoff_s = 2.0;
+  double stall_speed = 0.05;
+  double standoff_max_s = 15.0;
   PriorityWeights weights;
   /// Seed of the tie-breaking draw.
   std::uint64_t seed = 1;

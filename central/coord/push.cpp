@@ -40,6 +40,7 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
       for (const Move& mv : chain_) {
         out[mv.idx] = core::CoordCommand{core::CoordMode::kPushed, mv.target, 0.0, king};
         pushed_[mv.idx] = 1;
+        pushed_to_[mv.idx] = mv.target;
       }
       rep.pushed += static_cast<int>(chain_.size());
       rep.chain = std::max(rep.chain, static_cast<int>(chain_.size()));
@@ -51,6 +52,7 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
     if (scatter(in, king, b, m, target)) {
       out[b] = core::CoordCommand{core::CoordMode::kPushed, target, 0.0, king};
       pushed_[b] = 1;
+      pushed_to_[b] = target;
       ++rep.scattered;
       ++rep.pushed;
       if (core::dist(target, m.to) < req) rep.king_waits = true;
@@ -76,7 +78,13 @@ bool Coordinator::planChain(const Input& in, int king, int first, const Motion& 
     if (hitsParked(in, mv.idx, sweep, P.radius)) return false;  // as good as a wall
     for (std::size_t j = 0; j < in.agents.size(); ++j) {
       const AgentState& C = in.agents[j];
-      if (static_cast<int>(j) == king || !C.active || pushed_[j]) continue;
+      if (static_cast<int>(j) == king || !C.active) continue;
+      // Moved by an earlier chain or scatter this step: it will be at its
+      // target, which this chain must not reach.
+      if (pushed_[j]) {
+        if (core::dist(mv.target, pushed_to_[j]) < P.radius + C.radius + params_.contact_margin) return false;
+        continue;
+      }
       if (std::any_of(chain_.begin(), chain_.end(),
                       [&](const Move& x) { return x.idx == static_cast<int>(j); })) {
         continue;
@@ -106,14 +114,18 @@ bool Coordinator::scatter(const Input& in, int king, int first, const Motion& m,
   }
   const std::array<Vec2, 4> cands = {side * n, -side * n, unitOrZero(side * n + m.dir),
                                      unitOrZero(-side * n + m.dir)};
+  const AgentState& K = in.agents[king];
   for (const Vec2& u : cands) {
     const Vec2 t = B.pos + u * params_.scatter_step;
     if (!moveClear(in.walls, B.pos, t, B.radius)) continue;
-    bool free = true;
+    // Clear of the King where it stands: it waits there if this or another
+    // blocker is still in its way (a target near m.to makes it wait).
+    bool free = core::dist(t, K.pos) >= K.radius + B.radius;
     for (std::size_t j = 0; j < in.agents.size() && free; ++j) {
       const AgentState& C = in.agents[j];
       if (static_cast<int>(j) == first || static_cast<int>(j) == king) continue;
-      free = core::dist(t, C.pos) >= B.radius + C.radius;
+      // Agents pushed earlier this step will be at their targets.
+      free = core::dist(t, pushed_[j] ? pushed_to_[j] : C.pos) >= B.radius + C.radius;
     }
     if (!free) continue;
     target = t;

@@ -106,6 +106,7 @@ nlohmann::json trialJson(const sim::corridor::CorridorTrial& t) {
                       {"kings", t.kings},
                       {"pushes", t.pushes},
                       {"scatters", t.scatters},
+                      {"standoffs", t.standoffs},
                       {"king_wait_steps", t.king_waits},
                       {"steps", t.steps},
                       {"wall_ms", t.wall_ms}};
@@ -181,7 +182,8 @@ nlohmann::json configJson(const Options& o) {
           {"deadlock", {{"no_progress_s", c.deadlock_s}, {"progress_eps_m", c.progress_eps}}},
           {"king", {{"flee_radius_m", c.king.flee_radius}, {"push_distance_m", c.king.push_distance},
                     {"scatter_step_m", c.king.scatter_step}, {"flee_step_m", c.king.flee_step},
-                    {"contact_margin_m", c.king.contact_margin}, {"flee_margin_m", c.king.flee_margin}}},
+                    {"contact_margin_m", c.king.contact_margin}, {"flee_margin_m", c.king.flee_margin},
+                    {"standoff_radius_m", c.king.standoff_radius}, {"standoff_s", c.king.standoff_s}}},
           {"orca", {{"time_horizon_s", c.orca.time_horizon},
                     {"time_horizon_obst_s", c.orca.time_horizon_obst},
                     {"neighbor_dist_m", c.orca.neighbor_dist}, {"radius_margin_m", c.orca.radius_margin}}}};

@@ -28,6 +28,24 @@ TEST(CorridorTrial, KingSequencingGetsSixAgentsThroughWithoutContact) {
   EXPECT_FALSE(t.frames.empty());
 }
 
+// The 100-trial stress test (seed 1) had a contact in exactly these trials,
+// all at the hand-over between the first and second King: a robot the King
+// moved was put where a holding robot stood (docs/COORDINATION.md).
+TEST(CorridorTrial, TheTrialsWhoseKingHandOverGrazedHaveNoContact) {
+  for (const std::uint64_t seed : {1, 7, 12, 26, 59, 68, 90}) {
+    TrialConfig cfg;
+    cfg.policy = Policy::kKing;
+    cfg.agents = 6;
+    cfg.seed = seed;
+    cfg.sim.pedestrians = 0;
+    cfg.sim.time_limit = 120.0;
+    const CorridorTrial t = runCorridorTrial(cfg, nullptr);
+    ASSERT_TRUE(t.error.empty()) << t.error;
+    EXPECT_TRUE(t.success) << "seed " << seed;
+    EXPECT_EQ(t.robot_contacts, 0) << "seed " << seed << ", smallest gap " << t.min_gap_m << " m";
+  }
+}
+
 TEST(CorridorTrial, SameSeedSameTrial) {
   TrialConfig cfg;
   cfg.policy = Policy::kKing;

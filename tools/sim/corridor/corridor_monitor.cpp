@@ -24,6 +24,7 @@ void TrialMonitor::step(double t, double dt, std::span<const AgentView> agents,
     if (r.crowned && r.king >= 0) out_.kings.push_back(r.king);
     out_.pushes += r.pushed;
     out_.scatters += r.scattered;
+    out_.standoffs += r.standoffs;
     out_.king_waits += r.king_waits ? 1 : 0;
     out_.flee_steps += r.fleeing;
     if (!king_->error().empty() && out_.error.empty()) out_.error = king_->error();

@@ -73,6 +73,7 @@ struct CorridorTrial {
   static constexpr std::size_t kMaxContactLog = 32;
   std::vector<int> kings;     ///< agent indices in the order they were crowned
   int pushes = 0, scatters = 0, king_waits = 0, flee_steps = 0;
+  int standoffs = 0;  ///< follower standoffs the King layer resolved (a yield began)
   int steps = 0;
   double wall_ms = 0.0;
   std::string error;          ///< a setup or layer error (then success = false)
