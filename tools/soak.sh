@@ -92,6 +92,9 @@ bad = [f for f in m.get("faults", []) if not f.get("pass")]
 print(f"launcher exit status {status}; end: {m['end_reason']}; success {m['success']}")
 print(f"legs driven per robot: {m.get('patrol_legs')}; e-stops {m['estops']} {json.dumps(m['estops_by_reason'])}; "
       f"operator resets {m['resets_requested']}; wall collisions {m['wall_collisions']}")
+gap = lambda g: "none" if g is None else f"{g:.3f} m"
+print(f"robot-robot contacts {m.get('robot_contacts')} (smallest gap {gap(m.get('min_robot_gap_m'))}); "
+      f"robot-pedestrian contacts {m.get('pedestrian_contacts')} (smallest gap {gap(m.get('min_pedestrian_gap_m'))})")
 print(f"faults: {len(m.get('faults', []))} injected, {len(bad)} without recovery" + ("".join("\n  " + json.dumps(f) for f in bad)))
 unclean = [p["name"] for p in m["processes"] if not p["clean_exit"]]
 print("processes that did not exit cleanly at the end:", unclean or "none")

@@ -96,8 +96,12 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
   nlohmann::json robot_time = nlohmann::json::object(), reached = nlohmann::json::object(),
                  per_robot = nlohmann::json::object(), estops_per = nlohmann::json::object(),
                  replans_per = nlohmann::json::object();
-  int estops_total = 0, replans_total = 0, wall_collisions = 0;
+  int estops_total = 0, replans_total = 0, wall_collisions = 0, robot_contacts = 0, ped_contacts = 0;
   nlohmann::json by_reason = nlohmann::json::object();
+  nlohmann::json min_robot_gap = nullptr, min_ped_gap = nullptr;  // null: nothing to measure
+  const auto lower = [](nlohmann::json& acc, const nlohmann::json& v) {
+    if (v.is_number() && (!acc.is_number() || v.get<double>() < acc.get<double>())) acc = v;
+  };
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
     const std::string& name = w.robots[i].name;
     const RobotView& v = f.view.robots[i];
@@ -125,13 +129,23 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
     replans_total += c["replans"].get<int>();
     const int wc = wr.is_object() ? wr.value("wall_collisions", 0) : 0;
     wall_collisions += wc;
+    const int rc = wr.is_object() ? wr.value("robot_contacts", 0) : 0;
+    const int pc = wr.is_object() ? wr.value("pedestrian_contacts", 0) : 0;
+    robot_contacts += rc;
+    ped_contacts += pc;
+    const nlohmann::json rgap = wr.is_object() ? wr.value("min_robot_gap_m", nlohmann::json(nullptr)) : nullptr;
+    const nlohmann::json pgap = wr.is_object() ? wr.value("min_pedestrian_gap_m", nlohmann::json(nullptr)) : nullptr;
+    lower(min_robot_gap, rgap);
+    lower(min_ped_gap, pgap);
     per_robot[name] = {{"reached_goal", ok},
                        {"first_plan_realtime_s", v.first_plan_t},
                        {"distance_m", wr.is_object() ? wr.value("distance_m", 0.0) : 0.0},
                        {"min_goal_distance_m", wr.is_object() ? wr.value("min_goal_distance", -1.0) : -1.0},
                        {"wall_collisions", wc},
-                       {"pedestrian_contacts", wr.is_object() ? wr.value("pedestrian_contacts", 0) : 0},
-                       {"robot_contacts", wr.is_object() ? wr.value("robot_contacts", 0) : 0},
+                       {"pedestrian_contacts", pc},
+                       {"robot_contacts", rc},
+                       {"min_robot_gap_m", rgap},
+                       {"min_pedestrian_gap_m", pgap},
                        {"estops", e},
                        {"estop_onsets_seen_on_dds", v.estop_onsets},
                        {"resets_requested", i < f.resets_per_robot.size() ? f.resets_per_robot[i] : 0},
@@ -159,6 +173,10 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
   m["replans"] = replans_total;
   m["replans_per_robot"] = replans_per;
   m["wall_collisions"] = wall_collisions;
+  m["robot_contacts"] = robot_contacts / 2;  // each onset is counted by both robots
+  m["pedestrian_contacts"] = ped_contacts;
+  m["min_robot_gap_m"] = min_robot_gap;
+  m["min_pedestrian_gap_m"] = min_ped_gap;
   m["resets_requested"] = f.resets_sent;
   m["all_processes_exited_cleanly"] = processes_ok;
   m["elapsed_s"] = f.elapsed_s;
@@ -173,6 +191,9 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
               {"domain_id", l.domain},
               {"dds_drop", o.dds_drop},
               {"auto_reset", o.auto_reset},
+              {"settings", o.clearance || o.zone_estops ? "shipped config/*.yaml with overrides" : "shipped config/*.yaml"},
+              {"clearance_override", o.clearance ? nlohmann::json(*o.clearance) : nlohmann::json(nullptr)},
+              {"zone_estops_override", o.zone_estops ? nlohmann::json(*o.zone_estops) : nlohmann::json(nullptr)},
               {"fleet_start_realtime_s", f.fleet_start_real},
               {"world_start_realtime_s", t0_world},
               {"world_skipped_steps", ws.is_object() ? ws.value("skipped_steps", 0) : 0},

@@ -1,6 +1,7 @@
 #include "tools/world/recorder.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,9 @@ nlohmann::json robotSummary(const RobotBody& r) {
   j["robot_contact_steps"] = s.robot_contact_steps;
   j["pedestrian_contacts"] = s.pedestrian_contacts;
   j["pedestrian_contact_steps"] = s.pedestrian_contact_steps;
+  const auto gap = [](double g) { return std::isfinite(g) ? nlohmann::json(g) : nlohmann::json(nullptr); };
+  j["min_robot_gap_m"] = gap(s.min_robot_gap);
+  j["min_pedestrian_gap_m"] = gap(s.min_pedestrian_gap);
   return j;
 }
 

@@ -109,7 +109,10 @@ void WorldSim::countContacts() {
     RobotBody& a = robots_[i];
     for (std::size_t j = i + 1; j < n; ++j) {
       RobotBody& b = robots_[j];
-      const bool touch = core::dist(a.pose.position(), b.pose.position()) < a.radius + b.radius - 1e-9;
+      const double gap = core::dist(a.pose.position(), b.pose.position()) - a.radius - b.radius;
+      a.stats.min_robot_gap = std::min(a.stats.min_robot_gap, gap);
+      b.stats.min_robot_gap = std::min(b.stats.min_robot_gap, gap);
+      const bool touch = gap < -1e-9;
       char& was = robot_touch_[i * n + j];
       if (touch) {
         ++a.stats.robot_contact_steps;
@@ -123,7 +126,9 @@ void WorldSim::countContacts() {
       was = touch;
     }
     for (std::size_t k = 0; k < np; ++k) {
-      const bool touch = core::dist(a.pose.position(), peds_[k].pos) < a.radius + ped_cfg_.ped_radius - 1e-9;
+      const double gap = core::dist(a.pose.position(), peds_[k].pos) - a.radius - ped_cfg_.ped_radius;
+      a.stats.min_pedestrian_gap = std::min(a.stats.min_pedestrian_gap, gap);
+      const bool touch = gap < -1e-9;
       char& was = ped_touch_[i * np + k];
       if (touch) {
         ++a.stats.pedestrian_contact_steps;

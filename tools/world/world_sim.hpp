@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,10 @@ struct RobotStats {
   int robot_contact_steps = 0;
   int pedestrian_contacts = 0;    ///< onsets of overlap with a pedestrian
   int pedestrian_contact_steps = 0;
+  /// Smallest centre distance minus both radii over the run [m] (negative:
+  /// overlap); infinity while there was no other robot / no pedestrian.
+  double min_robot_gap = std::numeric_limits<double>::infinity();
+  double min_pedestrian_gap = std::numeric_limits<double>::infinity();
   bool reached = false;           ///< came within goal_tolerance of its goal
   double reached_t = -1.0;        ///< [s] sim time it first did
   double min_goal_distance = -1.0;///< [m] closest approach (-1: no goal)

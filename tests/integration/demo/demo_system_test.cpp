@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -94,9 +95,16 @@ TEST(DemoSystem, TwoRobotsReachTheirGoalsWithoutWallCollisions) {
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(r.metrics.is_object()) << r.output;
   for (const char* key : {"success", "team_time_s", "robot_time_s", "estops", "replans", "wall_collisions",
+                          "robot_contacts", "pedestrian_contacts", "min_robot_gap_m", "min_pedestrian_gap_m",
                           "processes", "robots", "reached_goal"}) {
     EXPECT_TRUE(r.metrics.contains(key)) << key;
   }
+  // Two robots: their closest approach was measured, and it equals the
+  // smaller of the two robots' own (the world's truth, per robot).
+  ASSERT_TRUE(r.metrics["min_robot_gap_m"].is_number()) << r.metrics.dump();
+  EXPECT_DOUBLE_EQ(r.metrics["min_robot_gap_m"].get<double>(),
+                   std::min(r.metrics["robots"]["robot1"]["min_robot_gap_m"].get<double>(),
+                            r.metrics["robots"]["robot2"]["min_robot_gap_m"].get<double>()));
   EXPECT_TRUE(r.metrics["success"].get<bool>());
   EXPECT_EQ(r.metrics["wall_collisions"].get<int>(), 0);
   for (const char* robot : {"robot1", "robot2"}) {

@@ -107,6 +107,31 @@ TEST(WorldSim, RobotContactsAreCountedNotBlocked) {
   EXPECT_EQ(c[0].other, 1);
 }
 
+TEST(WorldSim, MinimumGapsAreTheClosestApproach) {
+  Fixture f;
+  f.peds.count = 0;
+  f.add("robot1", core::Pose2{8.0, 5.0, 0.0});
+  f.add("robot2", core::Pose2{12.0, 5.0, M_PI});
+  WorldSim w = f.make();
+  w.finishStep(0.01);
+  const double r2 = w.robots()[0].radius + w.robots()[1].radius;
+  EXPECT_NEAR(w.robots()[0].stats.min_robot_gap, 4.0 - r2, 1e-9);
+  for (int k = 0; k < 100; ++k) {  // robot1 closes 1 m, then both back off
+    w.moveRobot(0, 0.01, 0.0);
+    w.finishStep(0.01);
+  }
+  for (int k = 0; k < 50; ++k) {
+    w.moveRobot(1, -0.01, 0.0);
+    w.finishStep(0.01);
+  }
+  const double closest = 3.0 - r2;
+  for (const RobotBody& r : w.robots()) {
+    EXPECT_NEAR(r.stats.min_robot_gap, closest, 1e-6) << r.name;
+    EXPECT_EQ(r.stats.robot_contacts, 0) << r.name;
+    EXPECT_TRUE(std::isinf(r.stats.min_pedestrian_gap)) << "no pedestrians: nothing measured";
+  }
+}
+
 TEST(WorldSim, PedestriansWalkClearOfWallsDeterministically) {
   Fixture f;
   f.peds.count = 30;
