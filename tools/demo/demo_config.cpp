@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "shared/infra/yaml_document.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/world/world_builder.hpp"
 #include "tools/world/world_config.hpp"
@@ -106,48 +107,105 @@ std::string worldYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout&
   return worldText(o, &w.robots, l);
 }
 
-std::string centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
-  const core::Box& b = w.walls.bounds();
-  std::ostringstream y;
-  y << "# written by pecman-demo (tools/demo); docs/CENTRAL.md lists the keys\n";
-  y << "log_level: info\n";
-  y << "dds:\n  domain_id: " << l.domain << "\n  config: \"" << l.dds_uri << "\"\n";
-  y << "planning:\n  frame: map\n";
-  y << "  bounds: [" << num(b.min.x() - 1) << ", " << num(b.min.y() - 1) << ", " << num(b.max.x() + 1) << ", "
-    << num(b.max.y() + 1) << "]\n";
-  y << "  mode: shared\n  strategy: lazy-eager\n  seed: " << o.seed << "\n  goal_tolerance: " << num(w.goal_tolerance)
-    << "\n";
-  y << "  planner:\n    step: " << num(w.step) << "\n    iterations: " << w.iterations << "\n    clearance: "
-    << num(o.clearance) << "\n";
-  y << "robot:\n  radius: 0.5\n  max_speed: 1.0\n";
-  y << "rates:\n  control_hz: 20\n  heartbeat_hz: 20\n  markers_hz: 2\n  plan_republish_s: 0.5\n";
-  y << "coord:\n  enabled: true\n  flee_radius: 5.0\n  seed: " << o.seed << "\n";
-  y << "robots:\n";
-  for (const DemoRobot& r : w.robots) {
-    y << "  - name: " << r.name << "\n    transform: " << pose(r.transform) << "\n    goal: [" << num(r.goal.x())
-      << ", " << num(r.goal.y()) << "]\n";
-  }
-  return y.str();
+namespace {
+
+// The shipped file (REPO/config/NAME): the demo runs with the one set of
+// settings a robot gets and replaces only what a run must set (docs/DEMO.md
+// "Settings").
+core::Result<YAML::Node> shipped(const DemoOptions& o, const char* name) {
+  auto n = infra::loadYamlFile(o.repo_dir + "/config/" + name);
+  if (!n) return core::makeError("shipped config: " + n.error().message);
+  if (!n->IsMap()) return core::makeError("shipped config " + o.repo_dir + "/config/" + name + ": not a mapping");
+  return *n;
 }
 
-std::string onboardYaml(const DemoOptions& o, const RunLayout& l) {
-  std::ostringstream y;
-  y << "# written by pecman-demo (tools/demo); config/onboard.yaml documents every key.\n";
-  y << "# One file for every robot: pecman-onboard --config onboard.yaml --robot robotK\n";
-  y << "robot:\n  radius: 0.5\n  max_speed: 1.0\n  wheel_radius: 0.1\n  track_width: 0.5\n";
-  y << "dds:\n  domain_id: " << l.domain << "\n  config: \"" << l.dds_uri << "\"\n";
-  y << "can:\n  bus: \"unix:" << l.bus_root << "/{robot}-can\"\n  profile: pecman\n";
-  if (!o.zone_estops) {
-    y << "supervisor:\n  # --zone-estops off: no obstacle/scan-in-zone e-stops (pedestrians and robots are\n"
-         "  # ghosts in pecman-world; the planner and the King keep robots apart)\n"
-         "  enabled: [plan_stale, central_lost, pose_stale, motor_lost, motor_fault, bus_down, bus_off, external]\n";
+std::string emit(const YAML::Node& n, const char* from, const std::string& replaced) {
+  YAML::Emitter e;
+  e << n;
+  return std::string("# written by pecman-demo (tools/demo): config/") + from + " with only these keys set for the run:\n# " +
+         replaced + "\n" + e.c_str() + "\n";
+}
+
+YAML::Node xy(double x, double y) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  n.push_back(x);
+  n.push_back(y);
+  return n;
+}
+
+}  // namespace
+
+core::Result<std::string> centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
+  auto doc = shipped(o, "central.yaml");
+  if (!doc) return doc.error();
+  YAML::Node y = *doc;
+  const core::Box& b = w.walls.bounds();
+  y["dds"]["domain_id"] = l.domain;
+  y["dds"]["config"] = l.dds_uri;
+  YAML::Node bounds(YAML::NodeType::Sequence);
+  bounds.SetStyle(YAML::EmitterStyle::Flow);
+  for (const double v : {b.min.x() - 1, b.min.y() - 1, b.max.x() + 1, b.max.y() + 1}) bounds.push_back(v);
+  y["planning"]["bounds"] = bounds;
+  y["planning"]["seed"] = o.seed;
+  y["planning"]["goal_tolerance"] = w.goal_tolerance;
+  y["planning"]["planner"]["step"] = w.step;
+  y["planning"]["planner"]["iterations"] = w.iterations;
+  std::string replaced =
+      "dds.domain_id, dds.config, planning.bounds, planning.seed, planning.goal_tolerance, "
+      "planning.planner.step/iterations (the scenario's), coord.seed, robots";
+  if (o.clearance) {
+    y["planning"]["planner"]["clearance"] = *o.clearance;
+    replaced += ", planning.planner.clearance (--clearance)";
   }
-  return y.str();
+  y["coord"]["seed"] = o.seed;
+  YAML::Node robots(YAML::NodeType::Sequence);
+  for (const DemoRobot& r : w.robots) {
+    YAML::Node n;
+    n["name"] = r.name;
+    YAML::Node t;
+    t.SetStyle(YAML::EmitterStyle::Flow);
+    t["x"] = r.transform.x;
+    t["y"] = r.transform.y;
+    t["yaw"] = r.transform.yaw;
+    n["transform"] = t;
+    n["goal"] = xy(r.goal.x(), r.goal.y());
+    robots.push_back(n);
+  }
+  y["robots"] = robots;
+  return emit(y, "central.yaml", replaced);
+}
+
+core::Result<std::string> onboardYaml(const DemoOptions& o, const RunLayout& l) {
+  auto doc = shipped(o, "onboard.yaml");
+  if (!doc) return doc.error();
+  YAML::Node y = *doc;
+  y["dds"]["domain_id"] = l.domain;
+  y["dds"]["config"] = l.dds_uri;
+  y["can"]["bus"] = "unix:" + l.bus_root + "/{robot}-can";
+  y["can"]["profile"] = "pecman";
+  std::string replaced = "dds.domain_id, dds.config, can.bus, can.profile (one file for every robot: "
+                         "pecman-onboard --config onboard.yaml --robot robotK)";
+  if (o.zone_estops && !*o.zone_estops) {
+    YAML::Node enabled(YAML::NodeType::Sequence);
+    enabled.SetStyle(YAML::EmitterStyle::Flow);
+    for (const char* s : {"plan_stale", "central_lost", "pose_stale", "motor_lost", "motor_fault", "bus_down",
+                          "bus_off", "external"}) {
+      enabled.push_back(s);
+    }
+    y["supervisor"]["enabled"] = enabled;
+    replaced += ", supervisor.enabled (--zone-estops off)";
+  }
+  return emit(y, "onboard.yaml", replaced);
 }
 
 core::Result<void> writeConfigs(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
+  auto central = centralYaml(o, w, l);
+  if (!central) return central.error();
+  auto onboard = onboardYaml(o, l);
+  if (!onboard) return onboard.error();
   const std::pair<const char*, std::string> files[] = {
-      {"world.yaml", worldYaml(o, w, l)}, {"central.yaml", centralYaml(o, w, l)}, {"onboard.yaml", onboardYaml(o, l)}};
+      {"world.yaml", worldYaml(o, w, l)}, {"central.yaml", *central}, {"onboard.yaml", *onboard}};
   for (const auto& [name, text] : files) {
     const std::string path = l.config + "/" + name;
     std::ofstream out(path);

@@ -51,10 +51,11 @@ struct DemoOptions {
   bool auto_reset = true;             ///< operator: reset latched e-stops once their sources are clear
   double auto_reset_delay = 1.0;      ///< [s] latched this long before the first reset request
   double map_resolution = 0.05;       ///< [m/cell] world SLAM grids
-  double clearance = 0.7;             ///< [m] central planner clearance (planning.planner.clearance);
-                                      ///< 0.5 (= radius) let pure pursuit cut door corners into walls
-  bool zone_estops = false;           ///< onboard obstacle/scan-in-zone e-stop sources (docs/DEMO.md:
-                                      ///< with them, latched robot-robot stops deadlock doorways)
+  /// Experiments only: replace the shipped planning.planner.clearance /
+  /// switch the onboard obstacle/scan-in-zone stops; unset: the shipped
+  /// config/*.yaml values (what the demo, the soak and the docs use).
+  std::optional<double> clearance;
+  std::optional<bool> zone_estops;
   double dds_drop = 0.0;              ///< PECMAN_DDS_DROP for the children
   std::string drop_topics;            ///< PECMAN_DDS_DROP_TOPICS
   std::vector<FaultSpec> faults;
@@ -106,8 +107,12 @@ core::Result<DemoWorld> resolveWorld(const DemoOptions& o);
 core::Result<DemoWorld> worldFromText(const DemoOptions& o, const std::string& text, const std::string& source);
 
 std::string worldYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l);
-std::string centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l);
-std::string onboardYaml(const DemoOptions& o, const RunLayout& l);
+/// The shipped config/central.yaml and config/onboard.yaml with only the
+/// run's own keys replaced (domain, DDS file, CAN bus, bounds, seeds, robots,
+/// the scenario's planner step/iterations; --clearance / --zone-estops only
+/// when given). Errors: the shipped file is missing or malformed.
+core::Result<std::string> centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l);
+core::Result<std::string> onboardYaml(const DemoOptions& o, const RunLayout& l);
 /// Writes the three files into l.config.
 core::Result<void> writeConfigs(const DemoOptions& o, const DemoWorld& w, const RunLayout& l);
 

@@ -31,8 +31,9 @@ OUT/demo.png, OUT/demo.mp4, every process's log (OUT/logs) and the records.
   --repo DIR            source tree, for config/dds/cyclonedds-loopback.xml
   --map-resolution M    world SLAM grid cell [m] (0.05)
   --no-auto-reset       do not reset latched e-stops (the demo's operator)
-  --clearance M         central planner clearance from walls [m] (0.7)
-  --zone-estops on|off  onboard obstacle/scan-in-zone e-stop sources (off; docs/DEMO.md)
+  --clearance M         experiments: replace the shipped central planner clearance [m]
+  --zone-estops on|off  experiments: switch the onboard obstacle/scan-in-zone stops
+                        (default: both as in the shipped config/*.yaml)
   --reset-delay S       operator: latched this long before a reset request (1.0)
   --dds-drop P          children drop received DDS samples with probability P
   --drop-topics LIST    ... only on DDS topics containing one of these substrings
@@ -161,10 +162,11 @@ DemoOptions parseOptions(int argc, char** argv) {
   o.repo_dir = a.text("--repo", "");
   o.map_resolution = a.number("--map-resolution", o.map_resolution);
   o.auto_reset = !a.flag("--no-auto-reset");
-  o.clearance = a.number("--clearance", o.clearance);
-  const std::string zone = a.text("--zone-estops", "off");
-  if (zone != "on" && zone != "off") throw tools::CliError("--zone-estops: expected on or off, got '" + zone + "'");
-  o.zone_estops = zone == "on";
+  o.clearance = a.number("--clearance");
+  if (auto zone = a.text("--zone-estops")) {
+    if (*zone != "on" && *zone != "off") throw tools::CliError("--zone-estops: expected on or off, got '" + *zone + "'");
+    o.zone_estops = *zone == "on";
+  }
   o.auto_reset_delay = a.number("--reset-delay", o.auto_reset_delay);
   o.dds_drop = a.number("--dds-drop", 0.0);
   o.drop_topics = a.text("--drop-topics", "");
@@ -193,10 +195,11 @@ DemoOptions parseOptions(int argc, char** argv) {
   positive("--fault-hold", o.fault_hold);
   // Checked here, before any process starts, by the rule pecman-central
   // applies to planning.planner.clearance when it loads the config we write.
-  planner::Params central_planner;
-  central_planner.clearance = o.clearance;
-  if (auto v = central_planner.validate(); !v)
-    throw tools::CliError("--clearance: " + v.error().message);
+  if (o.clearance) {
+    planner::Params central_planner;
+    central_planner.clearance = *o.clearance;
+    if (auto v = central_planner.validate(); !v) throw tools::CliError("--clearance: " + v.error().message);
+  }
   if (!(o.dds_drop >= 0.0 && o.dds_drop <= 1.0)) throw tools::CliError("--dds-drop: expected a probability in [0, 1]");
   if (!(o.auto_reset_delay >= 0.0)) throw tools::CliError("--reset-delay: expected >= 0");
   for (const FaultSpec& f : o.faults) {
