@@ -25,11 +25,13 @@
 //                   predicted next position would overlap (and close in on)
 //                   another agent's holds instead.
 //   Far from it     kFollow: its own path, other robots as dynamic obstacles
-//                   (the planner's job). Two followers that stand each
-//                   other off (close, both stalled for standoff_s) are
-//                   resolved like a King meeting: the lower priority one
-//                   flees out of the other's path, then holds, until the
-//                   other has passed.
+//                   (the planner's job).
+//   Standoffs       two agents close together that have both stalled for
+//                   standoff_s (followers face to face; the King and an
+//                   agent holding inside its stop zone): one yields (never
+//                   the King; else the lower priority) — it flees out of
+//                   the other's path and to standoff_radius, then holds,
+//                   until the other has passed.
 // The layer changes positions/targets only; it never touches a planning
 // tree (a pushed agent's planner replans from where it ends up).
 //

@@ -60,6 +60,14 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
       rep.king_waits = true;  // nothing can move: the King waits, the blocker flees
     }
   }
+  // A pushed robot needs time to get out of the way (a real one turns and
+  // drives; only the simulator displaces it at once): the King never steps
+  // to where it would touch an agent where that agent is now.
+  for (std::size_t i = 0; i < in.agents.size() && !rep.king_waits; ++i) {
+    const AgentState& a = in.agents[i];
+    if (static_cast<int>(i) == king) continue;
+    if (core::dist(a.pos, m.to) < K.radius + a.radius) rep.king_waits = true;
+  }
   if (rep.king_waits) out[king] = core::CoordCommand{core::CoordMode::kHold, K.pos, 0.0, king};
 }
 

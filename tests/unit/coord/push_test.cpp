@@ -25,7 +25,10 @@ TEST(KingPush, TheBlockerIsPushedAheadAlongTheKingsHeading) {
   auto r = w.step(c);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->king, k);
-  EXPECT_EQ(w.out[k].mode, CoordMode::kKing);
+  // The King's next step would touch the blocker where it is now: it waits
+  // this step (a real robot needs time to move away) ...
+  EXPECT_EQ(w.out[k].mode, CoordMode::kHold);
+  EXPECT_TRUE(r->king_waits);
   ASSERT_EQ(w.out[b].mode, CoordMode::kPushed);
   EXPECT_EQ(r->pushed, 1);
   EXPECT_EQ(r->chain, 1);
@@ -34,6 +37,12 @@ TEST(KingPush, TheBlockerIsPushedAheadAlongTheKingsHeading) {
   EXPECT_NEAR(t.y(), 0.0, 1e-9) << "pushed straight back along the King's motion";
   const Vec2 king_next(2.5 * w.dt, 0.0);
   EXPECT_GE(core::dist(t, king_next), 1.0 + c.params().contact_margin - 1e-9);
+  // ... and goes on once the blocker has moved.
+  w.apply();
+  r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(w.out[k].mode, CoordMode::kKing);
+  EXPECT_FALSE(r->king_waits);
 }
 
 TEST(KingPush, AnAgentOutOfTheWayIsNotPushed) {
@@ -58,7 +67,7 @@ TEST(KingPush, ChainPushMovesEveryAgentInLine) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->chain, 3);
   EXPECT_EQ(r->scattered, 0);
-  EXPECT_FALSE(r->king_waits);
+  EXPECT_TRUE(r->king_waits) << "b1 is still where the King's step would touch it";
   for (const int i : {b1, b2, b3}) {
     ASSERT_EQ(w.out[i].mode, CoordMode::kPushed) << i;
     EXPECT_GT(w.out[i].target.x(), w.agents[i].pos.x());

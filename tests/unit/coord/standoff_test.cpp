@@ -92,6 +92,40 @@ TEST(Standoff, SwitchedOffTheyWaitForEver) {
   EXPECT_LT(core::dist(m.w.agents[m.a].pos, m.w.agents[m.b].pos), 2.0);
 }
 
+// The King stopped by an agent that holds beside its path: outside the
+// King's tube (so the King layer only tells it to hold) but inside the
+// King's stop zone (the rectangle ahead, widened by the agent's radius).
+TEST(Standoff, AnAgentHoldingInsideTheKingsStopZoneMovesAway) {
+  for (const double standoff_s : {2.0, 0.0}) {
+    World w;
+    const int k = w.add(Vec2(0, 0), Vec2(15, 0));
+    w.agents[k].criticality = 1.0;
+    const int a = w.add(Vec2(0.9, 1.35), Vec2(-10, 1.35));
+    Params p;
+    p.standoff_s = standoff_s;
+    Coordinator c = makeCoordinator(p);
+    int yields = 0;
+    for (int s = 0; s < 200; ++s) {
+      auto r = w.step(c);
+      ASSERT_TRUE(r.ok());
+      yields += r->standoffs;
+      const Vec2 q = w.agents[a].pos - w.agents[k].pos;
+      if (w.out[k].mode == CoordMode::kKing && q.x() > 0.0 && q.x() < 1.8 && std::abs(q.y()) < 1.4) {
+        w.out[k].mode = CoordMode::kHold;  // the King's stop zone
+      }
+      w.apply();
+      ASSERT_GT(w.minGap(), 0.0);
+    }
+    if (standoff_s > 0.0) {
+      EXPECT_EQ(yields, 1);
+      EXPECT_GT(w.agents[k].pos.x(), 10.0) << "the King got past after " << p.standoff_s << " s";
+    } else {
+      EXPECT_EQ(yields, 0);
+      EXPECT_EQ(w.agents[k].pos.x(), 0.0) << "switched off: the King waits for ever";
+    }
+  }
+}
+
 TEST(Standoff, MovingFollowersNeverYield) {
   World w;
   const int k = w.add(Vec2(-15, -15), Vec2(15, -15), 0.5, 0.1);
