@@ -159,7 +159,17 @@ core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
   if ((st.stopping & kZoneReasons) != 0 && !zoneStopAllows(c, obstacle_behind_)) {
     limiter_.stopNow();  // the zone is occupied and this would approach it
     ramp_from_ = core::Twist2{};
-    return core::Twist2{};
+    // Turning in place always passes: keep the follower's turn (at least a
+    // quarter of its rotate speed), so a robot whose path bends away from
+    // what fills the zone (a wall at a corner, a robot beside the path)
+    // turns towards its carrot and the zone can clear. Without it a robot
+    // facing a wall corner waited for ever.
+    const double w = out_.follow.cmd.w;
+    const double floor = 0.25 * p_.follower.rotate_speed;
+    if (w == 0.0 || out_.follow.status != FollowStatus::kFollowing) return core::Twist2{};
+    const core::Twist2 turn{0.0, std::copysign(std::clamp(std::abs(w), floor, p_.follower.rotate_speed), w)};
+    limiter_.setCurrent(turn);
+    return turn;
   }
   return c;
 }

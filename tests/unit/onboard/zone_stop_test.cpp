@@ -5,6 +5,7 @@
 // (rotation in place, reversing away), so FLEE/HOLD/pushes still act.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -218,6 +219,60 @@ TEST(ZoneStop, BlocksForwardAllowsTurnAndReverseReleasesWhenClear) {
   EXPECT_FALSE(core.last().estop.active);
   EXPECT_EQ(core.last().estop.stopping, 0u);
   EXPECT_GT(core.last().cmd.v, 0.2);
+}
+
+// A wall end ahead-right, inside the stop zone, while the path bends 40°
+// left past it (0.75 m from the path: a corner the planner's clearance
+// allows). The follower wants an arc forward, which the zone refuses; the
+// turn in place it keeps lets the zone clear, and the robot gets on. Before,
+// the robot stood there for ever (a demo robot waited 190 s at a door).
+TEST(ZoneStop, FacingAWallCornerItTurnsTowardsItsPathAndGetsOn) {
+  ControlParams p;
+  p.stop_zone.front = 0.5;  // the shipped zone of a 0.5 m robot: 0.5 + 0.25 m x 1 m
+  p.stop_zone.width = 1.0;
+  ControlCore core(p);
+  const double bend = 40.0 * M_PI / 180.0;
+  const std::vector<core::Vec2> path{{0.0, 0.0}, {8.0 * std::cos(bend), 8.0 * std::sin(bend)}};
+  const double wall_x = 0.7, wall_y0 = -1.2, wall_y1 = -0.4;  // the wall's end at (0.7, -0.4)
+  core::Pose2 pose{};
+  const auto scanAt = [&](const core::Pose2& q) {
+    core::LaserScan s;
+    s.angle_min = -M_PI / 2;
+    s.angle_increment = 0.02;
+    s.range_max = 10.0;
+    for (double a = s.angle_min; a <= M_PI / 2; a += s.angle_increment) {
+      const double th = q.yaw + a;
+      float r = 10.0f;
+      if (std::cos(th) > 1e-9) {
+        const double d = (wall_x - q.x) / std::cos(th);
+        const double y = q.y + d * std::sin(th);
+        if (d > 0.0 && y >= wall_y0 && y <= wall_y1) r = static_cast<float>(d);
+      }
+      s.ranges.push_back(r);
+    }
+    return s;
+  };
+  double t = 0.0, closest = 1e9;
+  bool zone_stopped = false;
+  for (int i = 0; i < 500; ++i, t += 0.02) {
+    (void)core.onPlan(t, path);
+    core.onPose(t, pose);
+    core.onCentralHeartbeat(t);
+    core.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
+                                                        native::FaultCode::kNone, 0, 0}));
+    core.onScan(t, scanAt(pose));
+    const TickOutput& out = core.step(t);
+    ASSERT_FALSE(out.estop.active) << out.estop.text.data();
+    zone_stopped = zone_stopped || (out.estop.stopping & kReasonScanInZone) != 0;
+    const double yaw = pose.yaw + 0.5 * out.cmd.w * 0.02;
+    pose = core::Pose2{pose.x + out.cmd.v * 0.02 * std::cos(yaw), pose.y + out.cmd.v * 0.02 * std::sin(yaw),
+                       core::Pose2::normalizeAngle(pose.yaw + out.cmd.w * 0.02)};
+    const double dy = std::clamp(pose.y, wall_y0, wall_y1) - pose.y;
+    closest = std::min(closest, std::hypot(wall_x - pose.x, dy));
+  }
+  EXPECT_TRUE(zone_stopped) << "the wall end was in the stop zone at the start";
+  EXPECT_GT(std::hypot(pose.x, pose.y), 3.0) << "still at " << pose.x << ", " << pose.y;
+  EXPECT_GT(closest, 0.5) << "touched the wall (radius 0.5 m)";
 }
 
 }  // namespace
