@@ -20,9 +20,10 @@ planning:
   strategy: lazy-eager                 # full | eager | lazy-eager | swift (Phase 3)
   seed: 1
   goal_tolerance: 0.5
-  planner:                             # PECMAN/SMART paper defaults
+  planner:                             # PECMAN/SMART paper defaults (clearance: ours)
     step: 1.0
-    clearance: 0.5
+    clearance: 0.7                     # [m] robot.radius + 0.2: the onboard follower cuts corners;
+                                       # 0.5 (= the radius) touched door posts (docs/DEMO.md "Settings")
     gamma_factor: 1.1
     iterations: 5000
     t_rh: 0.8
