@@ -17,3 +17,8 @@ pecman_add_dds_test(demo_sample_drop_test
   SOURCES sample_drop_test.cpp
   DEPS pecman::dds pecman::dds_testing pecman::msg
   LABELS unit)
+
+# docs/DEMO.md's tables of runs come from tools/demo/metrics_table.py.
+add_test(NAME demo_metrics_table
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/metrics_table_test.sh ${PROJECT_SOURCE_DIR}/tools/demo/metrics_table.py)
+set_tests_properties(demo_metrics_table PROPERTIES LABELS unit)
