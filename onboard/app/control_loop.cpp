@@ -151,12 +151,23 @@ void ControlLoop::drain(double now) {
   }
 }
 
+namespace {
+
+// What keeps a reset from acting: every latching source that still holds and
+// a late central heartbeat. Not a motor fault (the reset frames clear it)
+// and not an occupied stop zone: that stop does not latch and stays in
+// force after the reset (a robot latched beside a wall or a person would
+// otherwise never be reset, since it cannot move while latched).
+std::uint32_t resetBlockers(const EStopState& st) {
+  return (st.current | (st.stopping & ~kZoneReasons)) & ~static_cast<std::uint32_t>(kReasonMotorFault);
+}
+
+}  // namespace
+
 void ControlLoop::handleReset(double now) {
   if (!reset_pending_) return;
   const EStopState& st = core_.last().estop;
-  // Non-latching stops (late heartbeat, occupied zone) count as not clear.
-  const std::uint32_t current =
-      (st.current | st.stopping) & ~static_cast<std::uint32_t>(kReasonMotorFault);
+  const std::uint32_t current = resetBlockers(st);
   if (!st.latched) {
     snap_.reset = ResetResult::kNotLatched;
     reset_pending_ = false;
@@ -222,7 +233,7 @@ void ControlLoop::afterStep(double now, double sent) {
     snap_.last_estop_latency = lat;
   }
   prev_latched_ = st.latched;
-  if (((st.current | st.stopping) & ~static_cast<std::uint32_t>(kReasonMotorFault)) == 0) {
+  if (resetBlockers(st) == 0) {
     if (!std::isfinite(clear_since_)) clear_since_ = now;
   } else {
     clear_since_ = kNever;

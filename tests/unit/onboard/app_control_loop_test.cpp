@@ -332,6 +332,37 @@ TEST_F(ControlLoopTest, ResetActsOnlyAfterSourcesClearForTheClearTime) {
   EXPECT_TRUE(release);
 }
 
+// A robot latched (here: external e-stop) next to something in its stop
+// zone: the reset acts although the zone stays occupied (the zone stop does
+// not latch and still holds the robot); before, the reset waited for the
+// zone to clear, which a latched robot beside a wall never sees.
+TEST_F(ControlLoopTest, ResetActsWhileTheZoneIsOccupiedAndTheZoneStillStops) {
+  start();
+  feedFor(0.6);
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));
+  ch_.wake.notify();
+  feedFor(0.3);
+  ASSERT_TRUE(status().estop.latched);
+  ObstacleSlot& o = ch_.obstacles.back();
+  o.t = monotonicSeconds();
+  o.obstacles.assign(1, core::TrackedObstacle{});
+  o.obstacles[0].pos = core::Vec2(0.9, 0.0);  // on the path, 0.9 m ahead
+  o.obstacles[0].radius = 0.3;
+  ch_.obstacles.publish();
+  feedFor(0.3);
+  ASSERT_NE(status().estop.stopping & kReasonObstacleInZone, 0u) << status().estop.text.data();
+  const std::size_t mark = bus_.count();
+  // /estop false: the release and a reset request.
+  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), false}));
+  ch_.wake.notify();
+  feedFor(cfg_.reset_clear_time + 0.5);
+  const StatusSnapshot s = status();
+  EXPECT_EQ(s.reset, ResetResult::kDone) << s.estop.text.data();
+  EXPECT_FALSE(s.estop.latched);
+  EXPECT_NE(s.estop.stopping & kReasonObstacleInZone, 0u) << "the zone stop is still in force";
+  EXPECT_EQ(forwardCommands(mark), 0u) << "drove towards the obstacle after the reset";
+}
+
 TEST_F(ControlLoopTest, BusDownLatchesAndFirstFramesAfterAreZero) {
   start();
   feedFor(0.6);
