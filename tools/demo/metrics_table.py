@@ -12,6 +12,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+import md_table  # noqa: E402
+
 
 def load(arg):
     label, _, path = arg.rpartition("=")
@@ -37,20 +40,11 @@ def row(label, m):
             f"{m['replans']} | {m['wall_collisions']} | {contacts} | {m.get('pedestrian_contacts', '?')} |")
 
 
+HEADER = ['run', 'settings', 'result', 'team time', 'e-stops', 'replans', 'wall coll.', 'robot contacts', 'pedestrian contacts']
+
+
 def main(argv):
-    if len(argv) < 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    print("| run | settings | result | team time | e-stops | replans | wall coll. | robot contacts "
-          "| pedestrian contacts |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for a in argv[1:]:
-        try:
-            print(row(*load(a)))
-        except (OSError, ValueError, KeyError, TypeError) as e:
-            print(f"metrics_table.py: {a}: {e}", file=sys.stderr)
-            return 1
-    return 0
+    return md_table.run(argv, __doc__, HEADER, lambda a: row(*load(a)))
 
 
 if __name__ == "__main__":

@@ -9,8 +9,12 @@ robot contacts (and in how many trials, with the deepest overlap), wall
 collisions, pushes, scatters, follower standoffs resolved, smallest gap. Everything comes from the summary files.
 """
 import json
+import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+import md_table  # noqa: E402
 
 NAMES = {"king": "King (Phase 4)", "orca": "ORCA baseline", "none": "planners alone"}
 
@@ -35,20 +39,11 @@ def row(path):
             f"{a['min_gap_m']:.3f} m |")
 
 
+HEADER = ['policy', 'trials', 'success', 'deadlock', 'timeout', 'median time (successes)', 'max', 'robot contacts', 'wall collisions', 'pushes', 'scatters', 'standoffs', 'smallest gap']
+
+
 def main(argv):
-    if len(argv) < 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    print("| policy | trials | success | deadlock | timeout | median time (successes) | max | robot contacts "
-          "| wall collisions | pushes | scatters | standoffs | smallest gap |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for p in argv[1:]:
-        try:
-            print(row(p))
-        except (OSError, ValueError, KeyError) as e:
-            print(f"corridor_table.py: {p}: {e}", file=sys.stderr)
-            return 1
-    return 0
+    return md_table.run(argv, __doc__, HEADER, lambda a: row(a))
 
 
 if __name__ == "__main__":

@@ -103,6 +103,14 @@ class ControlLoopTest : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
+  // Runs the loop, drives a little, then latches it with an external e-stop.
+  void startLatchedByExternal() {
+    start();
+    feedFor(0.6);
+    ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));
+    ch_.wake.notify();
+    feedFor(0.3);
+  }
   StatusSnapshot status() {
     (void)ch_.status.refresh();
     return ch_.status.front();
@@ -300,11 +308,7 @@ TEST_F(ControlLoopTest, CentralLossBeyondGraceLatchesAtItsDeadline) {
 }
 
 TEST_F(ControlLoopTest, ResetActsOnlyAfterSourcesClearForTheClearTime) {
-  start();
-  feedFor(0.6);
-  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));
-  ch_.wake.notify();
-  feedFor(0.3);
+  startLatchedByExternal();
   ASSERT_TRUE(status().estop.latched);
   // Reset while the heartbeat is missing: pending, then expired.
   ch_.reset_requests.fetch_add(1);
@@ -337,11 +341,7 @@ TEST_F(ControlLoopTest, ResetActsOnlyAfterSourcesClearForTheClearTime) {
 // not latch and still holds the robot); before, the reset waited for the
 // zone to clear, which a latched robot beside a wall never sees.
 TEST_F(ControlLoopTest, ResetActsWhileTheZoneIsOccupiedAndTheZoneStillStops) {
-  start();
-  feedFor(0.6);
-  ASSERT_TRUE(ch_.external.tryPush(ExternalEvent{monotonicSeconds(), true}));
-  ch_.wake.notify();
-  feedFor(0.3);
+  startLatchedByExternal();
   ASSERT_TRUE(status().estop.latched);
   ObstacleSlot& o = ch_.obstacles.back();
   o.t = monotonicSeconds();

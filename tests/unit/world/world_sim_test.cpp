@@ -83,12 +83,17 @@ TEST(WorldSim, ATunnellingStepIsRefusedToo) {
   EXPECT_EQ(w.robots()[0].stats.wall_collisions, 1);
 }
 
-TEST(WorldSim, RobotContactsAreCountedNotBlocked) {
+// Two robots 4 m apart on y = 5, facing each other; no pedestrians.
+WorldSim headOn() {
   Fixture f;
   f.peds.count = 0;
   f.add("robot1", core::Pose2{8.0, 5.0, 0.0});
   f.add("robot2", core::Pose2{12.0, 5.0, M_PI});
-  WorldSim w = f.make();
+  return f.make();
+}
+
+TEST(WorldSim, RobotContactsAreCountedNotBlocked) {
+  WorldSim w = headOn();
   for (int k = 0; k < 400; ++k) {  // drive through each other
     w.moveRobot(0, 0.01, 0.0);
     w.moveRobot(1, 0.01, 0.0);
@@ -108,11 +113,7 @@ TEST(WorldSim, RobotContactsAreCountedNotBlocked) {
 }
 
 TEST(WorldSim, MinimumGapsAreTheClosestApproach) {
-  Fixture f;
-  f.peds.count = 0;
-  f.add("robot1", core::Pose2{8.0, 5.0, 0.0});
-  f.add("robot2", core::Pose2{12.0, 5.0, M_PI});
-  WorldSim w = f.make();
+  WorldSim w = headOn();
   w.finishStep(0.01);
   const double r2 = w.robots()[0].radius + w.robots()[1].radius;
   EXPECT_NEAR(w.robots()[0].stats.min_robot_gap, 4.0 - r2, 1e-9);
