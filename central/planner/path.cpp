@@ -42,23 +42,31 @@ Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child) 
   out = Path{};
   const double rc = robotClearance(robot);
   bool any_candidate = false;
+  // Rings of growing radius. Reaching the next ring means no candidate in
+  // the inner disc could be attached to, so only the new ring is gathered.
+  double inner2 = -1.0;
   for (double radius = params_.attachRadius(); radius <= 4.0 * params_.attachRadius() + 1e-9;
        radius *= 2.0) {
     cand_.clear();
     tree_.forNear(robot, radius, [&](NodeId q, double d2) {
-      if (!tree_.inMain(q)) return;
+      if (d2 <= inner2 || !tree_.inMain(q)) return;
       const double d = std::sqrt(d2);
       cand_.push_back({d + tree_.cost(q), q, d});
     });
+    inner2 = radius * radius;
     if (cand_.empty()) continue;
-    // Best first from a heap (usually the first one works); at most 64
-    // candidates are examined per radius.
+    // Best first from a heap (usually the first one works). Every candidate
+    // is tried until one can be attached to: the cheapest ones may all lie
+    // behind a wall (a dense tree in the room beyond the wall the robot
+    // stands next to), and the robot must not stop while a free attach
+    // exists. Walks are bounded: at most 8 attachable candidates whose
+    // route is blocked by a hazard zone are walked per ring.
     auto worse = [](const Candidate& x, const Candidate& y) {
       return x.key > y.key || (x.key == y.key && x.node > y.node);
     };
     std::make_heap(cand_.begin(), cand_.end(), worse);
     int tries = 0;
-    for (std::size_t examined = 0; !cand_.empty() && examined < 64; ++examined) {
+    while (!cand_.empty()) {
       std::pop_heap(cand_.begin(), cand_.end(), worse);
       const Candidate c = cand_.back();
       cand_.pop_back();
