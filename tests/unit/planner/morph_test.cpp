@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "test_maps.hpp"
 
 namespace pecman::planner {
@@ -104,6 +108,47 @@ TEST(Morph, SurroundedRobotStopsThenRecovers) {
   const MorphReport free = p->onObstacles({}, robot, 2.5);
   EXPECT_FALSE(free.stopped);
   expectPathOk(*p, robot, "recovered");
+}
+
+// The robot stands in a corridor beside the wall of the goal's room, the
+// door far off. Beyond the wall the tree is dense and every node there is
+// cheaper (distance + cost-to-go) than any node on the robot's side, but none
+// can be attached to. Extraction used to examine only the 64 cheapest
+// candidates per radius, so it found no attach node and the robot stopped
+// for good (pecman-sim building seed 129, lazy-eager shared).
+TEST(Morph, RobotBesideAWallAttachesPastCheaperNodesBehindIt) {
+  core::WallMap map = emptyMap(20, 20);
+  ASSERT_TRUE(map.addWall(core::Segment{Vec2(0, 10), Vec2(14, 10)}).ok());
+  ASSERT_TRUE(map.addWall(core::Segment{Vec2(16, 10), Vec2(20, 10)}).ok());
+  core::Rng rng(5);
+  Params params;
+  params.iterations = 20000;
+  Planner p(params, map, Vec2(3, 18), rng);
+  const Vec2 robot(3, 9.2);
+  // The situation the test is about: more than 64 unattachable nodes are
+  // cheaper than the best attachable one within every search radius.
+  for (double r = params.attachRadius(); r <= 4.0 * params.attachRadius(); r *= 2.0) {
+    double best_free = kInf;
+    std::vector<double> blocked;
+    p.tree().forNear(robot, r, [&](NodeId n, double d2) {
+      if (!p.tree().inMain(n)) return;
+      const double key = std::sqrt(d2) + p.tree().cost(n);
+      if (map.segmentClear(robot, p.tree().pos(n), params.clearance)) {
+        best_free = std::min(best_free, key);
+      } else {
+        blocked.push_back(key);
+      }
+    });
+    ASSERT_LT(best_free, kInf) << "radius " << r;
+    const auto cheaper =
+        std::count_if(blocked.begin(), blocked.end(), [&](double k) { return k < best_free; });
+    EXPECT_GT(cheaper, 64) << "radius " << r;
+  }
+  const MorphReport rep = p.onObstacles({}, robot, 2.5);
+  EXPECT_FALSE(rep.stopped);
+  ASSERT_TRUE(p.currentPath().ok());
+  expectPathOk(p, robot, "beside the wall");
+  expectTreeOk(p, true, "beside the wall");
 }
 
 // Pedestrians wander through the building while the robot follows its path:
