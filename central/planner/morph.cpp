@@ -449,7 +449,10 @@ int Planner::fallbackSamples(Vec2 robot) {
       tree_.setEpoch(a, epoch);
       tree_.propagateBelow(a);
     }
-    if (added % 8 == 0 && extract(robot, probe) == Extract::kOk) break;
+    // A quick probe (the caller then extracts with every candidate).
+    if (added % 8 == 0 && extract(robot, probe, nullptr, AttachSearch::kCheapest) == Extract::kOk) {
+      break;
+    }
   }
   return added;
 }

@@ -38,12 +38,15 @@ bool Planner::attachClear(const Vec2& robot, const Vec2& n) const {
   return map_.segmentClear(robot, n, robotClearance(robot)) && segmentZonesClear(robot, n);
 }
 
-Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child) {
+Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child,
+                                  AttachSearch search) {
   out = Path{};
   const double rc = robotClearance(robot);
   bool any_candidate = false;
-  // Rings of growing radius. Reaching the next ring means no candidate in
-  // the inner disc could be attached to, so only the new ring is gathered.
+  // Rings of growing radius. With kAll, reaching the next ring means no
+  // candidate in the inner disc could be attached to, so only the new ring
+  // is gathered.
+  const bool all = search == AttachSearch::kAll;
   double inner2 = -1.0;
   for (double radius = params_.attachRadius(); radius <= 4.0 * params_.attachRadius() + 1e-9;
        radius *= 2.0) {
@@ -53,25 +56,37 @@ Planner::Extract Planner::extract(Vec2 robot, Path& out, NodeId* blocked_child) 
       const double d = std::sqrt(d2);
       cand_.push_back({d + tree_.cost(q), q, d});
     });
-    inner2 = radius * radius;
+    if (all) inner2 = radius * radius;
     if (cand_.empty()) continue;
     // Best first from a heap (usually the first one works). Every candidate
     // is tried until one can be attached to: the cheapest ones may all lie
     // behind a wall (a dense tree in the room beyond the wall the robot
     // stands next to), and the robot must not stop while a free attach
-    // exists. Walks are bounded: at most 8 attachable candidates whose
-    // route is blocked by a hazard zone are walked per ring.
+    // exists. If the 64 cheapest cannot be attached to, the rest are
+    // filtered in one pass (no heap work for the many that fail) and the
+    // ones left go on best first (kCheapest stops there). Walks are bounded:
+    // at most 8 attachable candidates whose route is blocked by a hazard
+    // zone are walked per ring.
     auto worse = [](const Candidate& x, const Candidate& y) {
       return x.key > y.key || (x.key == y.key && x.node > y.node);
     };
+    auto attachable = [&](NodeId n) {
+      const Vec2 q = tree_.pos(n);
+      return map_.segmentClear(robot, q, rc) && segmentZonesClear(robot, q);
+    };
     std::make_heap(cand_.begin(), cand_.end(), worse);
     int tries = 0;
-    while (!cand_.empty()) {
+    for (std::size_t examined = 0; !cand_.empty(); ++examined) {
+      if (examined == 64 && !any_candidate) {
+        if (!all) break;
+        std::erase_if(cand_, [&](const Candidate& c) { return !attachable(c.node); });
+        std::make_heap(cand_.begin(), cand_.end(), worse);
+        if (cand_.empty()) break;
+      }
       std::pop_heap(cand_.begin(), cand_.end(), worse);
       const Candidate c = cand_.back();
       cand_.pop_back();
-      const Vec2 q = tree_.pos(c.node);
-      if (!map_.segmentClear(robot, q, rc) || !segmentZonesClear(robot, q)) continue;
+      if (!attachable(c.node)) continue;
       any_candidate = true;
       // Walk to the goal, verifying each edge statically (lazy epochs) and,
       // inside the LRZ, against the hazard zones.

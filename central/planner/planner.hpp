@@ -172,7 +172,13 @@ class Planner {
   void growBatch(int iterations, GrowReport& rep);
 
   // path.cpp
-  Extract extract(Vec2 robot, Path& out, NodeId* blocked_child = nullptr);
+  /// How extract looks for the node the robot attaches to. kAll: every
+  /// candidate, best first (kNoAttach means none can be attached to).
+  /// kCheapest: only the 64 cheapest per search radius, a quick probe whose
+  /// kNoAttach may be wrong (the cheapest may all lie behind a wall).
+  enum class AttachSearch : std::uint8_t { kAll, kCheapest };
+  Extract extract(Vec2 robot, Path& out, NodeId* blocked_child = nullptr,
+                  AttachSearch search = AttachSearch::kAll);
   bool edgeStaticClear(NodeId child);
   bool segmentZonesClear(const Vec2& a, const Vec2& b) const;
   bool segmentClear(const Vec2& a, const Vec2& b) const;
