@@ -66,6 +66,13 @@ double lastMove(const Trace& r, double from, double to) {
   return last;
 }
 
+// Path length agent 0 drove until `until` [m].
+double travelled(const Trace& r, double until) {
+  double d = 0.0;
+  for (std::size_t k = 1; k < r.t.size() && r.t[k] <= until + 1e-9; ++k) d += core::dist(r.agent0[k], r.agent0[k - 1]);
+  return d;
+}
+
 class DropRate : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DropRate, TwentyPercentLossFleetStillCompletesWithoutWallCollisions) {
@@ -134,8 +141,12 @@ TEST(SimFaults, RestartedPlannerReleasesTheEStopAndTheFleetCompletes) {
   EXPECT_GT(lastMove(r, 8.0, 1e9), 8.0) << "did not drive again after the restart";
   EXPECT_TRUE(r.result.success);
   EXPECT_EQ(r.result.collisions, 0);
-  EXPECT_GT(r.result.agents[0].time_s, runTrial("office", 1, FaultConfig{}).result.agents[0].time_s)
-      << "three seconds lost must show in agent 0's time";
+  // The three seconds lost show in how far agent 0 got by the restart (its
+  // arrival time need not: while it stood, the King layer let the others
+  // pass, which can save it a wait later).
+  const Trace free_run = runTrial("office", 1, FaultConfig{});
+  EXPECT_LT(travelled(r, 8.0), travelled(free_run, 8.0) - 1.0) << "three seconds lost must show";
+  EXPECT_NEAR(travelled(r, 5.0), travelled(free_run, 5.0), 1e-9) << "the runs are the same until the kill";
 }
 
 TEST(SimFaults, SameSeedSameFaultsSameResult) {
