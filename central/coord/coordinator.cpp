@@ -158,7 +158,6 @@ core::Result<StepReport> Coordinator::step(const Input& in, std::span<core::Coor
   const Motion m = kingMotion(king, in.dt);
   buildTube(king);
   pushed_.assign(n, 0);
-  pushed_to_.resize(n);
   resolvePushes(in, k, m, out, rep);
   planFlees(in, k, out, rep);
   inheritFlees(in, k, out, rep);

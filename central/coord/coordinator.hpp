@@ -93,8 +93,12 @@ class Coordinator {
   // push.cpp
   void resolvePushes(const Input& in, int king, const Motion& m, std::span<core::CoordCommand> out,
                      StepReport& rep);
-  bool planChain(const Input& in, int king, int first, const Motion& m);
-  bool scatter(const Input& in, int king, int first, const Motion& m, Vec2& target) const;
+  // out: this step's commands so far (agents pushed earlier this step are
+  // kPushed, at their targets).
+  bool planChain(const Input& in, int king, int first, const Motion& m,
+                 std::span<const core::CoordCommand> out);
+  bool scatter(const Input& in, int king, int first, const Motion& m,
+               std::span<const core::CoordCommand> out, Vec2& target) const;
 
   // flee.cpp
   void planFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
@@ -129,7 +133,6 @@ class Coordinator {
   std::vector<int> ties_;
   std::vector<int> blockers_;
   std::vector<char> pushed_;     // per agent: displaced by a push this step
-  std::vector<Vec2> pushed_to_;  // per agent: where that push puts it
   std::vector<Vec2> next_;       // predicted positions after this step
   Vec2 king_next_{0.0, 0.0};     // the King's predicted position (its own if it waits)
 };

@@ -55,12 +55,13 @@ struct Params {
   /// would overlap another agent's: a last-moment safety stop on top of the
   /// planner's dynamic-obstacle avoidance.
   bool guard_followers = true;
-  /// Standoff between two followers (both beyond the King's flee radius,
-  /// e.g. face to face in a doorway, each stopped by the other): two active
-  /// following agents whose centres are closer than standoff_radius and that
-  /// have both moved slower than stall_speed for standoff_s seconds. The one
-  /// with the lower priority yields to the other as it would to the King
-  /// (flees out of its path, then holds) until the other is farther than
+  /// Standoff: two active agents (followers beyond the King's flee radius,
+  /// or the King and an agent holding inside its stop zone; e.g. face to
+  /// face in a doorway, each stopped by the other) whose centres are closer
+  /// than standoff_radius and that have both moved slower than stall_speed
+  /// for standoff_s seconds. One yields (never the King; else the lower
+  /// priority) as it would to the King: it flees out of the other's path
+  /// and to standoff_radius, then holds, until the other is farther than
   /// 2 * standoff_radius or standoff_max_s has passed. standoff_s = 0
   /// switches this off.
   double standoff_radius = 2.0;

@@ -36,11 +36,10 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
   for (const int b : blockers_) {
     if (pushed_[b]) continue;  // already moved by an earlier chain
     const AgentState& B = in.agents[b];
-    if (planChain(in, king, b, m)) {
+    if (planChain(in, king, b, m, out)) {
       for (const Move& mv : chain_) {
         out[mv.idx] = core::CoordCommand{core::CoordMode::kPushed, mv.target, 0.0, king};
         pushed_[mv.idx] = 1;
-        pushed_to_[mv.idx] = mv.target;
       }
       rep.pushed += static_cast<int>(chain_.size());
       rep.chain = std::max(rep.chain, static_cast<int>(chain_.size()));
@@ -49,10 +48,9 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
     // The chain would be pushed into a wall: scatter the first blocker.
     Vec2 target;
     const double req = K.radius + B.radius + params_.contact_margin;
-    if (scatter(in, king, b, m, target)) {
+    if (scatter(in, king, b, m, out, target)) {
       out[b] = core::CoordCommand{core::CoordMode::kPushed, target, 0.0, king};
       pushed_[b] = 1;
-      pushed_to_[b] = target;
       ++rep.scattered;
       ++rep.pushed;
       if (core::dist(target, m.to) < req) rep.king_waits = true;
@@ -71,7 +69,8 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
   if (rep.king_waits) out[king] = core::CoordCommand{core::CoordMode::kHold, K.pos, 0.0, king};
 }
 
-bool Coordinator::planChain(const Input& in, int king, int first, const Motion& m) {
+bool Coordinator::planChain(const Input& in, int king, int first, const Motion& m,
+                            std::span<const core::CoordCommand> out) {
   const AgentState& K = in.agents[king];
   const AgentState& B = in.agents[first];
   chain_.clear();
@@ -90,7 +89,7 @@ bool Coordinator::planChain(const Input& in, int king, int first, const Motion& 
       // Moved by an earlier chain or scatter this step: it will be at its
       // target, which this chain must not reach.
       if (pushed_[j]) {
-        if (core::dist(mv.target, pushed_to_[j]) < P.radius + C.radius + params_.contact_margin) return false;
+        if (core::dist(mv.target, out[j].target) < P.radius + C.radius + params_.contact_margin) return false;
         continue;
       }
       if (std::any_of(chain_.begin(), chain_.end(),
@@ -109,6 +108,7 @@ bool Coordinator::planChain(const Input& in, int king, int first, const Motion& 
 }
 
 bool Coordinator::scatter(const Input& in, int king, int first, const Motion& m,
+                          std::span<const core::CoordCommand> out,
                           Vec2& target) const {
   const AgentState& B = in.agents[first];
   const Vec2 n = perpLeft(m.dir);
@@ -133,7 +133,7 @@ bool Coordinator::scatter(const Input& in, int king, int first, const Motion& m,
       const AgentState& C = in.agents[j];
       if (static_cast<int>(j) == first || static_cast<int>(j) == king) continue;
       // Agents pushed earlier this step will be at their targets.
-      free = core::dist(t, pushed_[j] ? pushed_to_[j] : C.pos) >= B.radius + C.radius;
+      free = core::dist(t, pushed_[j] ? out[j].target : C.pos) >= B.radius + C.radius;
     }
     if (!free) continue;
     target = t;

@@ -57,7 +57,7 @@ struct StepReport {
   int holding = 0;          ///< agents told to hold (out of the King's way, boxed in, guarded)
   int guarded = 0;          ///< of those, stopped by the guard (their next step would hit an agent)
   bool king_waits = false;  ///< the King holds this step (its blocker could not be moved)
-  int yielding = 0;         ///< followers yielding to another follower (a standoff; flee or hold)
+  int yielding = 0;         ///< agents yielding in a standoff (flee or hold)
   int standoffs = 0;        ///< standoffs found this step (a yield began)
 };
 
