@@ -7,6 +7,9 @@
 namespace pecman::mapping {
 namespace {
 
+// The three required keys; tests append the key under test (line 4).
+const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
+
 std::string errorOf(std::string_view text) {
   auto r = parseMapYaml(text, "m.yaml");
   EXPECT_FALSE(r.ok()) << "expected an error for:\n" << text;
@@ -49,7 +52,6 @@ TEST(MapYaml, DefaultsAndUnknownKeys) {
 // Issue 14: `occupied_tresh` fell back to the default silently (the Intel
 // map lost 2,428 -> 1,409 walls). A near-typo of a known key is an error.
 TEST(MapYaml, TypoOfAKnownKeyIsAnError) {
-  const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
   EXPECT_EQ(errorOf(base + "occupied_tresh: 0.9\n"),
             "m.yaml:4: unknown key 'occupied_tresh' (did you mean 'occupied_thresh'? its default "
             "would be used)");
@@ -61,7 +63,6 @@ TEST(MapYaml, TypoOfAKnownKeyIsAnError) {
 }
 
 TEST(MapYaml, DuplicateKeysAnywhereAreErrors) {
-  const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
   EXPECT_EQ(errorOf(base + "extra: {a: 1, a: 2}\n"),
             "m.yaml:4: key 'extra.a' given twice (first on line 4)");
 }
@@ -109,7 +110,6 @@ TEST(MapYaml, MissingKeys) {
 }
 
 TEST(MapYaml, BadValuesNameLineKeyAndExpectation) {
-  const std::string base = "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
   EXPECT_EQ(errorOf("image:\nresolution: 1\norigin: [0, 0, 0]\n"),
             "m.yaml:1: key 'image': expected the image file name, got nothing");
   EXPECT_EQ(errorOf("image: [a, b]\nresolution: 1\norigin: [0, 0, 0]\n"),
