@@ -57,12 +57,13 @@ follower:                 # regulated pure pursuit (onboard/core/path_follower.h
   clearance_points: 2048  # scan points kept (more returns are decimated)
 
 supervisor:               # e-stop sources and timeouts (docs/CAN.md "E-stop reasons")
-  plan_timeout: 1.0       # [s] only while following (FOLLOW/KING)
+  plan_timeout: 1.0       # [s] only while following (FOLLOW/KING); an older plan stops the robot (no latch)
   central_timeout: 0.15   # [s] /central/heartbeat age at which the wheels are at zero
   central_stop_ramp: 0.05 # [s] controlled stop (no latch) ramps to zero over this, before central_timeout
   central_grace: 1.0      # [s] a heartbeat older than this latches the e-stop (docs/ONBOARD.md "Link loss")
   pose_timeout: 0.5       # [s] /<robot>/tracked_pose
-  motor_timeout: 0.35     # [s] motor-controller heartbeat
+  motor_timeout: 0.35     # [s] motor-controller heartbeat older than this: stop (no latch)
+  motor_grace: 1.0        # [s] older than this: latched e-stop
   enabled: [all]          # or a list: plan_stale, central_lost, pose_stale, obstacle_in_zone,
                           # scan_in_zone, motor_lost, motor_fault, bus_down, bus_off, external
   reset_clear_time: 0.25  # [s] a reset acts once every source was clear this long

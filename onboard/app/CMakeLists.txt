@@ -19,7 +19,7 @@ target_compile_definitions(pecman-onboard PRIVATE PECMAN_VERSION="${PROJECT_VERS
 # The test driver (DDS participant + CAN listener playing the rest of the
 # system); built for aarch64 too so the HIL VM can run it. Not packaged.
 pecman_add_library(onboard_probe
-  SOURCES probe/probe_world.cpp probe/probe_core.cpp probe/probe.cpp
+  SOURCES probe/probe_world.cpp probe/probe_core.cpp probe/probe.cpp probe/probe_stops.cpp
   DEPS pecman::onboard_app)
 add_executable(pecman-onboard-probe probe/probe_main.cpp)
 target_link_libraries(pecman-onboard-probe PRIVATE pecman::onboard_probe pecman::warnings)

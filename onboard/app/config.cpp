@@ -173,13 +173,15 @@ void readSupervisor(YamlSection& root, OnboardConfig& c) {
   if (p.central_stop_ramp >= p.central_timeout) {
     s.fail("central_stop_ramp", "expected < supervisor.central_timeout");
   }
-  const double def_grace = std::max(p.central_grace, p.central_timeout);
-  p.central_grace = s.number("central_grace", def_grace, 0.01, 600.0, "s");
-  if (p.central_grace < p.central_timeout) {
-    s.fail("central_grace", "expected >= supervisor.central_timeout");
-  }
+  // A grace (latch) defaults to at least its timeout (stop).
+  const auto grace = [&s](const char* key, double& v, double timeout, const char* timeout_key) {
+    v = s.number(key, std::max(v, timeout), 0.01, 600.0, "s");
+    if (v < timeout) s.fail(key, std::string("expected >= supervisor.") + timeout_key);
+  };
+  grace("central_grace", p.central_grace, p.central_timeout, "central_timeout");
   p.pose_timeout = s.number("pose_timeout", 0.5, 0.01, 60.0, "s");
   p.motor_timeout = s.number("motor_timeout", p.motor_timeout, 0.01, 60.0, "s");
+  grace("motor_grace", p.motor_grace, p.motor_timeout, "motor_timeout");
   p.enabled = readEnabled(s);
   c.reset_clear_time = s.number("reset_clear_time", c.reset_clear_time, 0.0, 60.0, "s");
   c.reset_window = s.number("reset_window", c.reset_window, 0.01, 600.0, "s");
@@ -380,7 +382,8 @@ std::string describe(const OnboardConfig& c) {
     << " s central " << p.supervisor.central_timeout << " s (ramp "
     << p.supervisor.central_stop_ramp << " s, latch after " << p.supervisor.central_grace
     << " s) pose " << p.supervisor.pose_timeout
-    << " s motor " << p.supervisor.motor_timeout << " s, e-stop sources 0x" << std::hex
+    << " s motor " << p.supervisor.motor_timeout << " s (latch after " << p.supervisor.motor_grace
+    << " s), e-stop sources 0x" << std::hex
     << p.supervisor.enabled << std::dec << ", reset after " << c.reset_clear_time << " s clear\n"
     << "  speed " << p.limiter.max_v << " m/s (follower " << p.follower.desired_speed
     << "), stop zone " << p.stop_zone.front << "+" << p.stop_zone.length << " m x "

@@ -154,12 +154,15 @@ void ControlLoop::drain(double now) {
 namespace {
 
 // What keeps a reset from acting: every latching source that still holds and
-// a late central heartbeat. Not a motor fault (the reset frames clear it)
-// and not an occupied stop zone: that stop does not latch and stays in
-// force after the reset (a robot latched beside a wall or a person would
-// otherwise never be reset, since it cannot move while latched).
+// a late central or motor-controller heartbeat. Not a motor fault (the reset
+// frames clear it), not an occupied stop zone and not a stale plan: those
+// stops do not latch and stay in force after the reset (a robot latched
+// beside a wall or a person would otherwise never be reset, since it cannot
+// move while latched, and a restarted central may plan its first trees only
+// after the reset).
 std::uint32_t resetBlockers(const EStopState& st) {
-  return (st.current | (st.stopping & ~kZoneReasons)) & ~static_cast<std::uint32_t>(kReasonMotorFault);
+  constexpr std::uint32_t kNotBlocking = kZoneReasons | kReasonPlanStale;
+  return (st.current | (st.stopping & ~kNotBlocking)) & ~static_cast<std::uint32_t>(kReasonMotorFault);
 }
 
 }  // namespace
@@ -209,10 +212,9 @@ double ControlLoop::triggerTime(std::uint32_t reason, double tick) const {
     return std::isfinite(stamp) ? stamp + timeout : tick;
   };
   switch (reason) {
-    case kReasonPlanStale: return due(in.plan_t, sp.plan_timeout);
     case kReasonCentralLost: return due(in.central_t, sp.central_grace);
     case kReasonPoseStale: return due(in.pose_t, sp.pose_timeout);
-    case kReasonMotorLost: return due(in.motor_t, sp.motor_timeout);
+    case kReasonMotorLost: return due(in.motor_t, sp.motor_grace);
     case kReasonExternal: {  // arrival of the topic sample or CAN frame that asserted
       const double at = core_.external().triggerTime();
       return std::isfinite(at) ? at : tick;

@@ -104,7 +104,8 @@ double ControlCore::nextDeadline(double t) const {
   consider(central, in.central_t, sp.central_timeout);                         // zero
   consider(central, in.central_t, sp.central_grace);                           // latch
   consider((sp.enabled & kReasonPoseStale) != 0, in.pose_t, sp.pose_timeout);
-  consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_timeout);
+  consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_timeout);  // halt
+  consider((sp.enabled & kReasonMotorLost) != 0, in.motor_t, sp.motor_grace);    // latch
   return next;
 }
 
@@ -143,6 +144,11 @@ core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
     zone_hold_v_ = 0.0;
   } else if (zone_hold_v_ == 0.0) {  // a zone stop begins: keep the zone this deep
     zone_hold_v_ = std::max(prev.v, kZoneHoldMin);
+  }
+  if ((st.stopping & kHaltReasons) != 0) {  // no fresh plan, or the controller is silent
+    ramping_ = false;
+    limiter_.stopNow();
+    return core::Twist2{};
   }
   core::Twist2 c;
   if ((st.stopping & kReasonCentralLost) != 0) {
@@ -195,9 +201,14 @@ const TickOutput& ControlCore::step(double t) {
   // Once a controlled link-loss stop has ramped to zero the controllers get
   // an EStop too, so the wheels stop as hard as on a latched e-stop; the host
   // does not latch, and the release goes out when heartbeats return.
-  const bool link_zero = (out_.estop.stopping & kReasonCentralLost) != 0 && out_.estop.link_scale <= 0.0;
-  const bool motor_estop = out_.estop.active || link_zero;
-  n += link_.commandFrames(t, out_.wheels, motor_estop, out_.estop.active ? out_.estop.reasons : kReasonCentralLost,
+  // A silent motor controller gets one at once (it may have missed the zero).
+  const std::uint32_t stopping = out_.estop.stopping;
+  const bool link_zero = (stopping & kReasonCentralLost) != 0 && out_.estop.link_scale <= 0.0;
+  const bool motor_lost = (stopping & kReasonMotorLost) != 0;
+  const bool motor_estop = out_.estop.active || link_zero || motor_lost;
+  const std::uint32_t motor_reasons =
+      out_.estop.active ? out_.estop.reasons : (link_zero ? kReasonCentralLost : 0u) | (motor_lost ? kReasonMotorLost : 0u);
+  n += link_.commandFrames(t, out_.wheels, motor_estop, motor_reasons,
                            std::span<can::CanFrame>(frames_).subspan(n));
   out_.frames = std::span<const can::CanFrame>(frames_.data(), n);
   return out_;

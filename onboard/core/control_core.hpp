@@ -22,6 +22,12 @@
 // along the same arc), and the limiter is kept at that value so driving
 // resumes smoothly when the heartbeat returns.
 //
+// Halt (supervisor "stopping", no fresh plan or motor-controller heartbeat
+// late): zero at once (limiter stopNow), no latch; for a late motor
+// controller the controllers also get an EStop frame, released when its
+// heartbeats return. Driving resumes by itself when the plan or heartbeat is
+// fresh again.
+//
 // Zone stop (supervisor "stopping", obstacle/scan in the stop zone): no
 // EStop frame, no latch; the limited command passes only if
 // zoneStopAllows() it (turning in place, reversing away), otherwise the

@@ -18,6 +18,16 @@ bool stale(double t, double stamp, double timeout) {
 
 std::uint32_t lowestBit(std::uint32_t m) { return m & (~m + 1); }
 
+// The graded sources' words while they only stop the robot.
+const char* stopName(std::uint32_t reason) {
+  switch (reason) {
+    case kReasonPlanStale: return "no fresh plan";
+    case kReasonCentralLost: return "central heartbeat late";
+    case kReasonMotorLost: return "motor controller heartbeat late";
+    default: return reasonName(reason);
+  }
+}
+
 }  // namespace
 
 const char* reasonName(std::uint32_t reasons) {
@@ -45,7 +55,8 @@ core::Result<void> SupervisorParams::validate() const {
                   {"central_timeout", central_timeout},
                   {"central_grace", central_grace},
                   {"pose_timeout", pose_timeout},
-                  {"motor_timeout", motor_timeout}};
+                  {"motor_timeout", motor_timeout},
+                  {"motor_grace", motor_grace}};
   for (const auto& f : timeouts) {
     if (!std::isfinite(f.v) || f.v <= 0.0) {
       return core::makeError(std::string("supervisor.") + f.name + " = " + std::to_string(f.v) +
@@ -57,9 +68,18 @@ core::Result<void> SupervisorParams::validate() const {
     return core::makeError("supervisor.central_stop_ramp = " + std::to_string(central_stop_ramp) +
                            ": expected 0 <= ramp < supervisor.central_timeout [s]");
   }
-  if (central_grace < central_timeout) {
-    return core::makeError("supervisor.central_grace = " + std::to_string(central_grace) +
-                           ": expected >= supervisor.central_timeout [s]");
+  const struct {
+    const char* grace;
+    double v;
+    const char* timeout;
+    double min;
+  } graces[] = {{"central_grace", central_grace, "central_timeout", central_timeout},
+                {"motor_grace", motor_grace, "motor_timeout", motor_timeout}};
+  for (const auto& g : graces) {
+    if (g.v < g.min) {
+      return core::makeError(std::string("supervisor.") + g.grace + " = " + std::to_string(g.v) +
+                             ": expected >= supervisor." + g.timeout + " [s]");
+    }
   }
   if ((enabled & ~static_cast<std::uint32_t>(kReasonAll)) != 0) {
     return core::makeError("supervisor.enabled = " + std::to_string(enabled) +
@@ -75,10 +95,9 @@ EStopSupervisor::EStopSupervisor(const SupervisorParams& p) : p_(p) {
 
 std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) const {
   std::uint32_t r = 0;
-  if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
   if (stale(t, in.central_t, p_.central_grace)) r |= kReasonCentralLost;
   if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
-  if (stale(t, in.motor_t, p_.motor_timeout)) r |= kReasonMotorLost;
+  if (stale(t, in.motor_t, p_.motor_grace)) r |= kReasonMotorLost;
   if (in.motor_fault) r |= kReasonMotorFault;
   if (in.bus_down) r |= kReasonBusDown;
   if (in.bus_off) r |= kReasonBusOff;
@@ -88,7 +107,9 @@ std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) co
 
 std::uint32_t EStopSupervisor::evaluateStops(double t, const SupervisorInputs& in) const {
   std::uint32_t r = 0;
+  if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
   if (stale(t, in.central_t, p_.central_timeout - p_.central_stop_ramp)) r |= kReasonCentralLost;
+  if (stale(t, in.motor_t, p_.motor_timeout)) r |= kReasonMotorLost;
   if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
   if (in.scan_in_zone) r |= kReasonScanInZone;
   return r & p_.enabled;
@@ -150,11 +171,19 @@ void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
   const std::size_t n = state_.text.size();
   if (!state_.active && state_.stopping != 0) {
     const std::uint32_t s = state_.stopping;
-    if (s & kReasonCentralLost) {
-      std::snprintf(buf, n, "stopping (resumes by itself): central heartbeat late (%.3f s > %.3f s); "
-                    "stops 0x%03x", t - in.central_t, p_.central_timeout - p_.central_stop_ramp, s);
+    const std::uint32_t first = lowestBit(s);
+    double age = -1.0, limit = -1.0;
+    switch (first) {
+      case kReasonPlanStale: age = t - in.plan_t; limit = p_.plan_timeout; break;
+      case kReasonCentralLost: age = t - in.central_t; limit = p_.central_timeout - p_.central_stop_ramp; break;
+      case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_timeout; break;
+      default: break;
+    }
+    if (limit >= 0.0 && std::isfinite(age)) {
+      std::snprintf(buf, n, "stopping (resumes by itself): %s (%.3f s > %.3f s); stops 0x%03x",
+                    stopName(first), age, limit, s);
     } else {
-      std::snprintf(buf, n, "stopping (resumes by itself): %s; stops 0x%03x", reasonName(s), s);
+      std::snprintf(buf, n, "stopping (resumes by itself): %s; stops 0x%03x", stopName(first), s);
     }
     return;
   }
@@ -170,10 +199,9 @@ void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
   // Age of the first reason's source, where it has one.
   double age = -1.0, limit = -1.0;
   switch (state_.first_reason) {
-    case kReasonPlanStale: age = t - in.plan_t; limit = p_.plan_timeout; break;
     case kReasonCentralLost: age = t - in.central_t; limit = p_.central_grace; break;
     case kReasonPoseStale: age = t - in.pose_t; limit = p_.pose_timeout; break;
-    case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_timeout; break;
+    case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_grace; break;
     default: break;
   }
   if (limit > 0.0 && std::isfinite(age)) {

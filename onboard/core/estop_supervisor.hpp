@@ -24,12 +24,20 @@
 // latching reason kReasonCentralLost. The caller scales its command by
 // link_scale while the stop lasts (ControlCore does).
 //
+// The motor-controller heartbeat is graded the same way: older than
+// motor_timeout, a stop (zero at once); older than motor_grace, the latch.
+// A stale plan (older than plan_timeout while following) is a stop that
+// never latches: central is alive but has not planned (a restarted central
+// planning its first trees, a slow planner); the robot waits for the next
+// plan, nobody has to reset it.
+//
 // Stop zone (docs/ONBOARD.md "Stop zone"): an obstacle or scan points in
 // the zone are non-latching stops too (kZoneReasons in `stopping`): the
 // caller commands zero, except motion that does not approach what is in the
 // zone (zoneStopAllows), and the stop ends when the zone is clear. Latched
-// e-stops are for faults: central lost beyond central_grace, plan/pose/
-// motor stale, motor fault, bus down/off, external.
+// e-stops are for faults: central lost beyond central_grace, motor
+// controller silent beyond motor_grace, pose stale, motor fault, bus
+// down/off, external.
 #pragma once
 
 #include <array>
@@ -44,12 +52,12 @@ namespace pecman::onboard {
 /// CAN EStop frame carries the low 16 bits; the DDS state message carries all.
 enum EStopReason : std::uint32_t {
   kReasonNone = 0,
-  kReasonPlanStale = 1u << 0,        ///< no plan within plan_timeout (only while following)
+  kReasonPlanStale = 1u << 0,        ///< no plan within plan_timeout (only while following; never latches)
   kReasonCentralLost = 1u << 1,      ///< central heartbeat older than central_timeout
   kReasonPoseStale = 1u << 2,        ///< no pose within pose_timeout
   kReasonObstacleInZone = 1u << 3,   ///< a tracked obstacle inside the stop zone
   kReasonScanInZone = 1u << 4,       ///< scan points inside the stop zone
-  kReasonMotorLost = 1u << 5,        ///< motor-controller heartbeat older than motor_timeout
+  kReasonMotorLost = 1u << 5,        ///< motor-controller heartbeat older than motor_timeout (stop) / motor_grace (latch)
   kReasonMotorFault = 1u << 6,       ///< motor controller reports a fault
   kReasonBusDown = 1u << 7,          ///< CAN interface down (ENETDOWN) or unusable
   kReasonBusOff = 1u << 8,           ///< CAN controller bus-off
@@ -64,8 +72,10 @@ inline constexpr double kNever = -std::numeric_limits<double>::infinity();
 
 /// The stop-zone reasons: non-latching stops (see "Stop zone" above).
 inline constexpr std::uint32_t kZoneReasons = kReasonObstacleInZone | kReasonScanInZone;
+/// Non-latching stops that command zero at once (no ramp, no zone exception).
+inline constexpr std::uint32_t kHaltReasons = kReasonPlanStale | kReasonMotorLost;
 /// Reasons that stop the robot without latching (EStopState::stopping).
-inline constexpr std::uint32_t kStopReasons = kReasonCentralLost | kZoneReasons;
+inline constexpr std::uint32_t kStopReasons = kReasonPlanStale | kReasonCentralLost | kReasonMotorLost | kZoneReasons;
 
 struct SupervisorParams {
   double plan_timeout = 1.0;       ///< [s]
@@ -73,7 +83,8 @@ struct SupervisorParams {
   double central_stop_ramp = 0.05; ///< [s] controlled stop: ramp to zero over this (0..central_timeout)
   double central_grace = 1.0;      ///< [s] heartbeat age that latches (>= central_timeout)
   double pose_timeout = 0.25;      ///< [s]
-  double motor_timeout = 0.35;     ///< [s] (heartbeats every 100 ms: 3 lost + jitter)
+  double motor_timeout = 0.35;     ///< [s] heartbeat age that stops (every 100 ms: 3 lost + jitter)
+  double motor_grace = 1.0;        ///< [s] heartbeat age that latches (>= motor_timeout)
   std::uint32_t enabled = kReasonAll;  ///< sources that can trigger (others ignored)
   core::Result<void> validate() const;
 };

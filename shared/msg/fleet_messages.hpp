@@ -26,12 +26,12 @@ struct Heartbeat {
 /// Bits of EstopState.reasons (pecman_msgs/EstopState REASON_*); the same
 /// values as pecman::onboard::EStopReason (tests/unit/msg checks it).
 namespace estop_reason {
-inline constexpr std::uint32_t kPlanStale = 1u;         ///< no plan within plan_timeout (only while following)
+inline constexpr std::uint32_t kPlanStale = 1u;         ///< no plan within plan_timeout (only while following; a stop)
 inline constexpr std::uint32_t kCentralLost = 2u;       ///< central heartbeat late (stop) or older than central_grace (latched)
 inline constexpr std::uint32_t kPoseStale = 4u;         ///< no pose within pose_timeout
 inline constexpr std::uint32_t kObstacleInZone = 8u;    ///< a tracked obstacle inside the stop zone
 inline constexpr std::uint32_t kScanInZone = 16u;       ///< scan points inside the stop zone
-inline constexpr std::uint32_t kMotorLost = 32u;        ///< motor-controller heartbeat missing
+inline constexpr std::uint32_t kMotorLost = 32u;        ///< controller heartbeat late (stop) or older than motor_grace (latched)
 inline constexpr std::uint32_t kMotorFault = 64u;       ///< motor controller reports a fault
 inline constexpr std::uint32_t kBusDown = 128u;         ///< CAN interface down or unusable
 inline constexpr std::uint32_t kBusOff = 256u;          ///< CAN controller bus-off

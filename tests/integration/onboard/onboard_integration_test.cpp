@@ -176,9 +176,23 @@ TEST_F(OnboardIntegration, CentralHeartbeatGapStopsAndResumesByItself) {
 }
 
 TEST_F(OnboardIntegration, ExternalEStopOverDdsAndReset) { EXPECT_TRUE(run("external").ok); }
-TEST_F(OnboardIntegration, PlanStale) { EXPECT_TRUE(run("plan-stale").ok); }
+// A stale plan stops without a latch; the next plan resumes the robot.
+TEST_F(OnboardIntegration, StalePlanStopsAndResumesByItself) {
+  EXPECT_TRUE(run("plan-stale").ok);
+  const std::string log = slurp(dir_ / "onboard.log");
+  EXPECT_NE(log.find("no fresh plan"), std::string::npos);
+  EXPECT_EQ(log.find("E-STOP"), std::string::npos);
+}
 TEST_F(OnboardIntegration, PoseStale) { EXPECT_TRUE(run("pose-stale").ok); }
+// The motor-controller heartbeat is graded: silent beyond motor_grace
+// latches, a shorter gap stops and resumes by itself.
 TEST_F(OnboardIntegration, MotorControllerLost) { EXPECT_TRUE(run("motor-lost").ok); }
+TEST_F(OnboardIntegration, MotorControllerGapStopsAndResumesByItself) {
+  EXPECT_TRUE(run("motor-gap").ok);
+  const std::string log = slurp(dir_ / "onboard.log");
+  EXPECT_NE(log.find("motor controller heartbeat late"), std::string::npos);
+  EXPECT_EQ(log.find("E-STOP"), std::string::npos);
+}
 TEST_F(OnboardIntegration, BusDown) { EXPECT_TRUE(run("bus-down").ok); }
 // Stop zone: a stop that releases by itself when the zone clears (no latch).
 TEST_F(OnboardIntegration, ScanPointsInStopZone) { EXPECT_TRUE(run("scan-zone").ok); }

@@ -226,6 +226,9 @@ TEST(AppConfig, CentralLinkLossKeys) {
   c = parseOk("supervisor: {central_timeout: 5}\n");
   EXPECT_DOUBLE_EQ(c.control.supervisor.central_grace, 5.0);
   EXPECT_TRUE(c.control.validate().ok());
+  EXPECT_DOUBLE_EQ(parseOk("{}\n").control.supervisor.motor_grace, 1.0);
+  EXPECT_DOUBLE_EQ(parseOk("supervisor: {motor_timeout: 2}\n").control.supervisor.motor_grace, 2.0);
+  EXPECT_DOUBLE_EQ(parseOk("supervisor: {motor_grace: 3}\n").control.supervisor.motor_grace, 3.0);
   const BadCase cases[] = {
       {"supervisor:\n  central_stop_ramp: 0.15\n",
        "t.yaml:2: supervisor.central_stop_ramp: expected < supervisor.central_timeout"},
@@ -233,6 +236,8 @@ TEST(AppConfig, CentralLinkLossKeys) {
        "t.yaml:2: supervisor.central_grace: expected >= supervisor.central_timeout"},
       {"supervisor:\n  central_stop_ramp: -0.01\n", "supervisor.central_stop_ramp: expected a number in [0, 60] s"},
       {"supervisor:\n  central_grace: .nan\n", "supervisor.central_grace: expected a number in [0.01, 600] s"},
+      {"supervisor:\n  motor_grace: 0.2\n",
+       "t.yaml:2: supervisor.motor_grace: expected >= supervisor.motor_timeout"},
   };
   for (const BadCase& bc : cases) {
     const std::string e = parseError(bc.yaml);

@@ -107,6 +107,87 @@ TEST_F(ControlCoreTest, CentralGapIsAControlledStopThatResumes) {
   EXPECT_GT(core_.last().cmd.v, 0.3);
 }
 
+bool hasEStopFrame(const TickOutput& out, bool active) {
+  for (const can::CanFrame& f : out.frames) {
+    const auto e = native::decodeEStop(f);
+    if (e && e->active == active) return true;
+  }
+  return false;
+}
+
+// A stale plan halts at once (zero in the very tick, no EStop frame, no
+// latch) and the next plan resumes the robot without a reset (issue 21
+// item 6; before, a restarted central's first plans came too late and every
+// robot latched "plan stale").
+TEST_F(ControlCoreTest, StalePlanHaltsAndTheNextPlanResumes) {
+  startFollowing();
+  ASSERT_GT(core_.last().cmd.v, 0.3);
+  const double t_plan = t_;  // startFollowing's last plan
+  const double stale_at = t_plan + params().supervisor.plan_timeout;
+  double t = t_ + 0.01;  // off the plan's grid: no tick at the boundary
+  for (; t < stale_at + 0.5; t += 0.02) {
+    feed(t);
+    const TickOutput& out = core_.step(t);
+    EXPECT_FALSE(out.estop.active) << t;
+    EXPECT_FALSE(hasEStopFrame(out, true)) << t;
+    if (t > stale_at + 1e-9) {
+      EXPECT_EQ(out.estop.stopping, static_cast<std::uint32_t>(kReasonPlanStale)) << t;
+      EXPECT_EQ(out.cmd.v, 0.0) << t;
+      EXPECT_EQ(out.wheels.left, 0.0) << t;
+    } else {
+      EXPECT_GT(out.cmd.v, 0.3) << t;
+    }
+  }
+  std::vector<core::Vec2> path;
+  for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
+  for (int i = 0; i < 50; ++i, t += 0.02) {
+    (void)core_.onPlan(t, path);
+    feed(t);
+    EXPECT_EQ(core_.step(t).estop.stopping, 0u);
+  }
+  EXPECT_GT(core_.last().cmd.v, 0.3);
+}
+
+// A motor-controller heartbeat gap shorter than motor_grace: zero and an
+// EStop frame at once after motor_timeout (the controller may have missed
+// commands), no latch, released with the first heartbeat back. Beyond
+// motor_grace: the latch.
+TEST_F(ControlCoreTest, MotorHeartbeatGapHaltsThenLatchesBeyondTheGrace) {
+  startFollowing();
+  const SupervisorParams& sp = params().supervisor;
+  std::vector<core::Vec2> path;
+  for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
+  const double t_hb = t_;
+  const auto tick = [&](double t, bool motor) {
+    (void)core_.onPlan(t, path);
+    core_.onPose(t, pose_);
+    core_.onCentralHeartbeat(t);
+    if (motor) feed(t);
+    return core_.step(t);
+  };
+  double t = t_hb + 0.005;  // off the heartbeat grid: no tick at the boundary
+  for (; t < t_hb + 0.5 * (sp.motor_timeout + sp.motor_grace); t += 0.02) {
+    const TickOutput& out = tick(t, false);
+    EXPECT_FALSE(out.estop.active) << t;
+    if (t - t_hb > sp.motor_timeout + 1e-9) {
+      EXPECT_EQ(out.estop.stopping, static_cast<std::uint32_t>(kReasonMotorLost)) << t;
+      EXPECT_EQ(out.cmd.v, 0.0) << t;
+      EXPECT_TRUE(hasEStopFrame(out, true)) << t;
+    } else {
+      EXPECT_GT(out.cmd.v, 0.3) << t;
+    }
+  }
+  EXPECT_TRUE(hasEStopFrame(tick(t, true), false));  // heartbeat back: released, no reset
+  for (int i = 0; i < 50; ++i) tick(t += 0.02, true);
+  EXPECT_GT(core_.last().cmd.v, 0.3);
+  const double t_hb2 = t;
+  for (t += 0.005; t < t_hb2 + sp.motor_grace + 0.1; t += 0.02) {
+    const TickOutput& out = tick(t, false);
+    EXPECT_EQ(out.estop.latched, t - t_hb2 > sp.motor_grace) << t;
+  }
+  EXPECT_EQ(core_.last().estop.first_reason, kReasonMotorLost);
+}
+
 // A loss longer than central_grace latches: EStop frame first, needs a reset.
 TEST_F(ControlCoreTest, CentralLossBeyondGraceLatches) {
   startFollowing();

@@ -43,12 +43,11 @@ struct SourceCase {
 TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
   const SupervisorParams p;
   const SourceCase cases[] = {
-      {"plan", kReasonPlanStale, [&](auto& in, double t) { in.plan_t = t - p.plan_timeout - 0.01; }},
       {"central", kReasonCentralLost,
        [&](auto& in, double t) { in.central_t = t - p.central_grace - 0.001; }},
       {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_timeout - 0.01; }},
       {"motor heartbeat", kReasonMotorLost,
-       [&](auto& in, double t) { in.motor_t = t - p.motor_timeout - 0.01; }},
+       [&](auto& in, double t) { in.motor_t = t - p.motor_grace - 0.01; }},
       {"motor fault", kReasonMotorFault, [](auto& in, double) { in.motor_fault = true; }},
       {"bus down", kReasonBusDown, [](auto& in, double) { in.bus_down = true; }},
       {"bus off", kReasonBusOff, [](auto& in, double) { in.bus_off = true; }},
@@ -79,7 +78,61 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
     EXPECT_FALSE(s.step(1.06, healthy(1.06)).active);
     all |= c.reason;
   }
-  EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll) & ~kZoneReasons);
+  EXPECT_EQ(all, static_cast<std::uint32_t>(kReasonAll) & ~(kZoneReasons | kReasonPlanStale));
+}
+
+// A stale plan while following stops the robot and never latches (issue 21
+// item 6: a restarted central plans its first trees more than plan_timeout
+// after its first heartbeat; before, every robot latched "plan stale" and
+// waited for a person). The next plan ends the stop; it never blocks a reset.
+TEST(EStopSupervisor, StalePlanStopsAndResumesWithoutLatching) {
+  const SupervisorParams p;
+  EStopSupervisor s = armed(p);
+  SupervisorInputs in = healthy(10.0);
+  in.plan_t = 10.0 - p.plan_timeout - 0.01;
+  EXPECT_EQ(s.evaluate(10.0, in), 0u);
+  const EStopState& st = s.step(10.0, in);
+  EXPECT_FALSE(st.active);
+  EXPECT_FALSE(st.latched);
+  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonPlanStale));
+  EXPECT_NE(std::string(st.text.data()).find("no fresh plan (1.010 s > 1.000 s)"), std::string::npos) << st.text.data();
+  in = healthy(60.0);  // still no plan a minute later: still only a stop
+  in.plan_t = 10.0 - p.plan_timeout - 0.01;
+  EXPECT_FALSE(s.step(60.0, in).latched);
+  EXPECT_EQ(s.reset(60.0, in), 0u);
+  const EStopState& back = s.step(60.02, healthy(60.02));  // a plan arrives
+  EXPECT_FALSE(back.active);
+  EXPECT_EQ(back.stopping, 0u);
+  EXPECT_STREQ(back.text.data(), "ok");
+}
+
+// The motor-controller heartbeat is graded like central's: older than
+// motor_timeout a stop that ends when heartbeats return (a controller
+// process delayed by a loaded host), older than motor_grace the latch.
+TEST(EStopSupervisor, MotorHeartbeatIsGraded) {
+  const SupervisorParams p;
+  ASSERT_DOUBLE_EQ(p.motor_timeout, 0.35);
+  ASSERT_DOUBLE_EQ(p.motor_grace, 1.0);
+  EStopSupervisor s = armed(p);
+  const auto at = [&](double t, double motor_t) {
+    SupervisorInputs in = healthy(t);
+    in.motor_t = motor_t;
+    return s.step(t, in);
+  };
+  EXPECT_EQ(at(1.34, 1.0).stopping, 0u);
+  EStopState st = at(1.36, 1.0);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonMotorLost));
+  EXPECT_NE(std::string(st.text.data()).find("motor controller heartbeat late"), std::string::npos) << st.text.data();
+  st = at(1.99, 1.0);
+  EXPECT_FALSE(st.latched);
+  st = at(2.0, 2.0);  // heartbeats are back
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, 0u);
+  st = at(3.01, 2.0);
+  EXPECT_TRUE(st.latched);
+  EXPECT_EQ(st.first_reason, kReasonMotorLost);
+  EXPECT_NE(std::string(st.text.data()).find("(1.010 s > 1.000 s)"), std::string::npos) << st.text.data();
 }
 
 // Stop zone (issue 21 item 3): occupancy stops without latching and the
@@ -191,8 +244,8 @@ TEST(EStopSupervisor, PlanNotRequiredWhileHoldingAndDisabledSources) {
   in.central_t = kNever;  // disabled source
   EXPECT_FALSE(s.step(5.0, in).active);
   in.plan_required = true;
-  EXPECT_TRUE(s.step(5.02, in).active);
-  EXPECT_EQ(s.state().first_reason, kReasonPlanStale);
+  EXPECT_FALSE(s.step(5.02, in).active);
+  EXPECT_EQ(s.state().stopping, static_cast<std::uint32_t>(kReasonPlanStale));
 }
 
 TEST(EStopSupervisor, FutureTimestampsCountAsStale) {
@@ -222,6 +275,11 @@ TEST(SupervisorParams, Validation) {
   p.central_grace = 0.1;  // below central_timeout
   ASSERT_FALSE(p.validate().ok());
   EXPECT_NE(p.validate().error().message.find("central_grace"), std::string::npos);
+  p = SupervisorParams{};
+  p.motor_grace = 0.3;  // below motor_timeout
+  ASSERT_FALSE(p.validate().ok());
+  EXPECT_NE(p.validate().error().message.find("motor_grace = 0.300000: expected >= supervisor.motor_timeout"),
+            std::string::npos) << p.validate().error().message;
 }
 
 }  // namespace
