@@ -7,7 +7,7 @@ find_package(Threads REQUIRED)
 # Everything but main(): unit-testable glue.
 pecman_add_library(onboard_app
   SOURCES yaml_section.cpp config.cpp grid_walls.cpp convert.cpp log.cpp stats.cpp
-          channels.cpp control_loop.cpp dds_node.cpp perception_node.cpp app.cpp cli.cpp
+          channels.cpp control_loop.cpp dds_node.cpp perception_node.cpp app.cpp cli.cpp heap.cpp
   DEPS pecman::onboard_core pecman::can_driver pecman::perception pecman::dds pecman::sd_notify
        Threads::Threads
   PRIVATE_DEPS pecman::infra_yaml yaml-cpp)

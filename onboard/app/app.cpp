@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cross/sd_notify.hpp"
+#include "onboard/app/heap.hpp"
 
 namespace pecman::onboard::app {
 namespace {
@@ -68,6 +69,8 @@ core::Result<std::unique_ptr<OnboardApp>> OnboardApp::create(const OnboardConfig
     }
   }
   a->control_ = std::make_unique<ControlLoop>(a->c_, a->ch_, *a->bus_, wd, notify_systemd);
+  // Before Cyclone's threads allocate their receive buffers (heap.hpp).
+  if (!fixMmapThreshold()) log.warn("mallopt(M_MMAP_THRESHOLD) refused: RSS may grow with DDS traffic");
   dds::ParticipantOptions po;
   po.domain_id = a->c_.domain_id;
   po.config = a->c_.dds_config;

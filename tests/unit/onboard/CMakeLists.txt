@@ -16,5 +16,6 @@ pecman_add_test(motor_sim_test
 pecman_add_test(onboard_app_test
   SOURCES app_config_test.cpp app_config_input_test.cpp app_grid_walls_test.cpp app_convert_test.cpp
           app_control_loop_test.cpp app_control_loop_stops_test.cpp app_reject_counter_test.cpp
+          app_heap_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/unit/perception/alloc_counter.cpp
   DEPS pecman::onboard_app Threads::Threads)
