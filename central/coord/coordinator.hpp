@@ -104,9 +104,10 @@ class Coordinator {
   void planFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
   bool fleeDirection(const Input& in, int king, int i, Vec2& dir) const;
   /// Flee directions in order of preference (q, t: closest point and tangent
-  /// of the King's path; ref: the retreat direction). Returns the count.
+  /// of the King's path; ref: the retreat direction). Returns the count; the
+  /// first `sideways` of them are across the King's path.
   std::size_t fleeCandidates(const Input& in, int i, const Vec2& q, const Vec2& t, const Vec2& ref,
-                             std::span<Vec2> cands) const;
+                             std::span<Vec2> cands, std::size_t& sideways) const;
   void inheritFlees(const Input& in, int king, std::span<core::CoordCommand> out, StepReport& rep);
   /// Where agent i will be after this step under command c (a prediction:
   /// King and followers move max_speed * dt along their paths).

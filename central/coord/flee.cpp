@@ -49,7 +49,8 @@ void Coordinator::planFlees(const Input& in, int king, std::span<core::CoordComm
 }
 
 std::size_t Coordinator::fleeCandidates(const Input& in, int i, const Vec2& q, const Vec2& t,
-                                       const Vec2& ref, std::span<Vec2> cands) const {
+                                       const Vec2& ref, std::span<Vec2> cands,
+                                       std::size_t& sideways) const {
   // Left or right of the King's path: its own side first (the side it chose
   // last step while that stays usable), then every direction, the most
   // "away" (ref) first.
@@ -69,6 +70,7 @@ std::size_t Coordinator::fleeCandidates(const Input& in, int i, const Vec2& q, c
     cands[n_cands++] = side * n;
     cands[n_cands++] = -side * n;
   }
+  sideways = n_cands;
   std::array<Vec2, kFan> fan;
   for (std::size_t k = 0; k < kFan; ++k) {
     const double ang = 2.0 * std::numbers::pi * static_cast<double>(k) / kFan;
@@ -91,17 +93,30 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
   const bool ahead = s > 1e-9 && !t.isZero();
   const Vec2 ref = ahead ? t : away;  // the retreat direction
   std::array<Vec2, kFan + 3> cands;
-  const std::size_t n_cands = fleeCandidates(in, i, q, t, ref, cands);
+  std::size_t sideways = 0;
+  const std::size_t n_cands = fleeCandidates(in, i, q, t, ref, cands, sideways);
+  // Across the path, the way must reach out of the tube: in a hall a little
+  // narrower than that, a 1 m probe to one wall passed, the agent stopped
+  // short of clearing the tube, the other side's probe passed next, and the
+  // agent swung from side to side in front of the King (a 4-robot soak: 25 s,
+  // the King stopped by its stop zone). Then only retreating along the path
+  // clears it.
+  const double req = K.radius + a.radius + params_.flee_margin;
+  const auto clear_by = [&](const Vec2& u) {  // to req across the path, on u's side
+    return std::max(params_.flee_step, req - (a.pos - q).dot(u));
+  };
 
   // A direction is usable if its probe is free of walls and parked agents
   // and does not head back towards the King. First pass: also free of the
   // other agents; second pass: agents in the way are made to flee too
   // (inheritFlees) or stop the flee (guardMotions).
-  auto usable = [&](const Vec2& u, bool agents_too) {
+  auto usable = [&](std::size_t k, bool agents_too) {
+    const Vec2& u = cands[k];
     const Vec2 to = a.pos + u * params_.flee_step;
     const core::Segment probe{a.pos, to};
     if (u.isZero() || u.dot(away) <= -0.5) return false;
     if (!moveClear(in.walls, a.pos, to, a.radius) || hitsParked(in, i, probe, a.radius)) return false;
+    if (k < sideways && !moveClear(in.walls, a.pos, a.pos + u * clear_by(u), a.radius)) return false;
     if (!agents_too) return true;
     for (std::size_t j = 0; j < in.agents.size(); ++j) {
       const AgentState& b = in.agents[j];
@@ -112,7 +127,7 @@ bool Coordinator::fleeDirection(const Input& in, int king, int i, Vec2& dir) con
   };
   for (const bool agents_too : {true, false}) {
     for (std::size_t k = 0; k < n_cands; ++k) {
-      if (usable(cands[k], agents_too)) {
+      if (usable(k, agents_too)) {
         dir = cands[k];
         return true;
       }

@@ -58,6 +58,40 @@ TEST(Flee, InACorridorItRetreatsAlongTheKingsPath) {
   EXPECT_LT(std::abs(d.y()), 0.4);
 }
 
+// A hall a little too narrow to leave the King's path sideways: walls at
+// y = +-1.75, agents of radius 0.5, tube clearance 0.5 + 0.5 + 0.3 = 1.3 m.
+// A 1 m probe to the left from y = 0.2 passes (0.2 + 1 + 0.5 <= 1.75), yet
+// no spot on that side is 1.3 m off the path. Before, the agent fled left,
+// stopped at the wall short of clearing, fled right, and so on: it swung
+// across the King's path for ever (seen in a 4-robot soak, the King stopped
+// by its stop zone). Now it retreats along the path, and stays on it while
+// walked with the layer's commands.
+TEST(Flee, WhenNoSideLeavesTheTubeItRetreatsAlongThePathInsteadOfSwinging) {
+  World w;
+  const int k = addKing(w);
+  w.wall(Vec2(-5, 1.75), Vec2(15, 1.75));
+  w.wall(Vec2(-5, -1.75), Vec2(15, -1.75));
+  const int a = w.add(Vec2(3.0, 0.2), Vec2(-10, 0.2));
+  Coordinator c = makeCoordinator();
+  auto r = w.step(c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
+  const Vec2 d = w.out[a].target - w.agents[a].pos;
+  EXPECT_GT(d.x(), 0.9 * c.params().flee_step) << "away from the King along its path, not sideways: " << d.x() << ", " << d.y();
+  // Walked: it never turns back across the path, and the King is never touched.
+  double min_y = w.agents[a].pos.y(), max_y = min_y;
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_TRUE(w.step(c).ok());
+    w.apply();
+    w.agents[k].pos = Vec2(0, 0);  // a King stopped by its stop zone: the case that deadlocked
+    w.agents[k].vel = Vec2(0, 0);
+    min_y = std::min(min_y, w.agents[a].pos.y());
+    max_y = std::max(max_y, w.agents[a].pos.y());
+  }
+  EXPECT_LT(max_y - min_y, 0.5) << "swung across the path: y in [" << min_y << ", " << max_y << "]";
+  EXPECT_GT(w.agents[a].pos.x(), 4.5) << "retreated along the path (to the flee radius, 5 m)";
+}
+
 TEST(Flee, OutOfTheWayItHoldsAndBeyondTheRadiusItFollows) {
   World w;
   addKing(w);
