@@ -96,7 +96,8 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
   nlohmann::json robot_time = nlohmann::json::object(), reached = nlohmann::json::object(),
                  per_robot = nlohmann::json::object(), estops_per = nlohmann::json::object(),
                  replans_per = nlohmann::json::object();
-  int estops_total = 0, replans_total = 0, wall_collisions = 0, robot_contacts = 0, ped_contacts = 0;
+  int estops_total = 0, replans_total = 0, wall_collisions = 0, robot_contacts = 0, ped_contacts = 0,
+      ped_contacts_driving = 0;
   nlohmann::json by_reason = nlohmann::json::object();
   nlohmann::json min_robot_gap = nullptr, min_ped_gap = nullptr;  // null: nothing to measure
   const auto lower = [](nlohmann::json& acc, const nlohmann::json& v) {
@@ -131,8 +132,10 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
     wall_collisions += wc;
     const int rc = wr.is_object() ? wr.value("robot_contacts", 0) : 0;
     const int pc = wr.is_object() ? wr.value("pedestrian_contacts", 0) : 0;
+    const int pcd = wr.is_object() ? wr.value("pedestrian_contacts_driving", 0) : 0;
     robot_contacts += rc;
     ped_contacts += pc;
+    ped_contacts_driving += pcd;
     const nlohmann::json rgap = wr.is_object() ? wr.value("min_robot_gap_m", nlohmann::json(nullptr)) : nullptr;
     const nlohmann::json pgap = wr.is_object() ? wr.value("min_pedestrian_gap_m", nlohmann::json(nullptr)) : nullptr;
     lower(min_robot_gap, rgap);
@@ -143,6 +146,7 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
                        {"min_goal_distance_m", wr.is_object() ? wr.value("min_goal_distance", -1.0) : -1.0},
                        {"wall_collisions", wc},
                        {"pedestrian_contacts", pc},
+                       {"pedestrian_contacts_driving", pcd},
                        {"robot_contacts", rc},
                        {"min_robot_gap_m", rgap},
                        {"min_pedestrian_gap_m", pgap},
@@ -175,6 +179,7 @@ nlohmann::json buildMetrics(const DemoOptions& o, const DemoWorld& w, const RunL
   m["wall_collisions"] = wall_collisions;
   m["robot_contacts"] = robot_contacts / 2;  // each onset is counted by both robots
   m["pedestrian_contacts"] = ped_contacts;
+  m["pedestrian_contacts_driving"] = ped_contacts_driving;
   m["min_robot_gap_m"] = min_robot_gap;
   m["min_pedestrian_gap_m"] = min_ped_gap;
   m["resets_requested"] = f.resets_sent;

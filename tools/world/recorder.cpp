@@ -96,6 +96,7 @@ nlohmann::json robotSummary(const RobotBody& r) {
   j["robot_contacts"] = s.robot_contacts;
   j["robot_contact_steps"] = s.robot_contact_steps;
   j["pedestrian_contacts"] = s.pedestrian_contacts;
+  j["pedestrian_contacts_driving"] = s.pedestrian_contacts_driving;
   j["pedestrian_contact_steps"] = s.pedestrian_contact_steps;
   const auto gap = [](double g) { return std::isfinite(g) ? nlohmann::json(g) : nlohmann::json(nullptr); };
   j["min_robot_gap_m"] = gap(s.min_robot_gap);

@@ -103,6 +103,21 @@ void WorldSim::walkPedestrians(double dt) {
   }
 }
 
+namespace {
+
+// Robot speeds below this count as standing [m/s].
+constexpr double kDrivingSpeed = 0.05;
+
+// The robot's last step moved it towards `p` (its heading, or backwards).
+bool drivingTowards(const RobotBody& r, const Vec2& p) {
+  const double v = r.twist.v;
+  if (std::abs(v) <= kDrivingSpeed) return false;
+  const Vec2 dir = Vec2(std::cos(r.pose.yaw), std::sin(r.pose.yaw)) * (v > 0.0 ? 1.0 : -1.0);
+  return dir.dot(p - r.pose.position()) > 0.0;
+}
+
+}  // namespace
+
 void WorldSim::countContacts() {
   const std::size_t n = robots_.size(), np = peds_.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -134,6 +149,7 @@ void WorldSim::countContacts() {
         ++a.stats.pedestrian_contact_steps;
         if (!was) {
           ++a.stats.pedestrian_contacts;
+          if (drivingTowards(a, peds_[k].pos)) ++a.stats.pedestrian_contacts_driving;
           contacts_.push_back(Contact{Contact::Kind::kPedestrian, time_, i, static_cast<int>(k), a.pose.position()});
         }
       }

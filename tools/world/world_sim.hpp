@@ -40,6 +40,10 @@ struct RobotStats {
   int robot_contacts = 0;         ///< onsets of overlap with another robot
   int robot_contact_steps = 0;
   int pedestrian_contacts = 0;    ///< onsets of overlap with a pedestrian
+  /// ... of which the robot was driving towards the pedestrian (faster than
+  /// kDrivingSpeed); the others are pedestrians walking into a robot that
+  /// stood or drove away (pedestrians do not avoid robots).
+  int pedestrian_contacts_driving = 0;
   int pedestrian_contact_steps = 0;
   /// Smallest centre distance minus both radii over the run [m] (negative:
   /// overlap); infinity while there was no other robot / no pedestrian.

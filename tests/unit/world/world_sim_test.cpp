@@ -172,6 +172,7 @@ TEST(WorldSim, PedestrianContactIsCountedOnce) {
   }
   const RobotStats& s = w.robots()[0].stats;
   EXPECT_EQ(s.pedestrian_contacts, 1);
+  EXPECT_EQ(s.pedestrian_contacts_driving, 1) << "the robot drove into it";
   EXPECT_LT(core::dist(w.robots()[0].pose.position(), ped), 0.8);
   EXPECT_EQ(s.pedestrian_contact_steps, 1);
   std::vector<Contact> c;
@@ -179,6 +180,25 @@ TEST(WorldSim, PedestrianContactIsCountedOnce) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].kind, Contact::Kind::kPedestrian);
   EXPECT_EQ(c[0].other, 0);
+}
+
+// A pedestrian that walks into a standing robot is a contact, not one the
+// robot drove into (pedestrians do not avoid robots in pecman-world).
+TEST(WorldSim, APedestrianWalkingIntoAStandingRobotIsNotADrivingContact) {
+  Fixture f;
+  f.peds.count = 1;
+  f.peds.speed_min = f.peds.speed_max = 1.0;
+  f.inner_wall = false;
+  f.add("robot1", core::Pose2{2.0, 5.0, 0.0}, Vec2(3.0, 5.0));
+  WorldSim w = f.make();
+  int contacts = 0;
+  for (int k = 0; k < 200000 && contacts < 3; ++k) {
+    w.moveRobot(0, 0.0, 0.0);  // stands
+    w.finishStep(0.01);
+    contacts = w.robots()[0].stats.pedestrian_contacts;
+  }
+  ASSERT_GT(contacts, 0) << "the pedestrian never came by";
+  EXPECT_EQ(w.robots()[0].stats.pedestrian_contacts_driving, 0);
 }
 
 TEST(WorldSim, GoalReachedIsRecordedWithItsTime) {

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""The report of a tools/soak.sh run (report.txt), from its rss.csv and the
+demo's metrics.json. Also usable on its own:
+
+    tools/soak_report.py OUT_DIR [--status N] [--warmup S]
+
+Prints per process the RSS after the warm-up, at the end and the growth; the
+launcher's verdict; e-stops, resets, collisions and contacts; every fault and
+whether it recovered, with the recovery times per kind (central restarts:
+every robot driving again; onboard kills: that robot moving again) and how
+many within 10 s (issue 21 item 6); the onboard RSS at the ends of its lives
+against 16 MiB. Exit status 1 if the launcher failed, a fault did not
+recover or a process did not exit cleanly."""
+import argparse
+import csv
+import json
+import sys
+
+RECOVERY_GOAL_S = 10.0
+ONBOARD_RSS_GOAL_KB = 16 * 1024
+
+
+def rss_table(out, warmup):
+    rows = list(csv.DictReader(open(out + "/rss.csv")))
+    by = {}
+    for r in rows:
+        by.setdefault((r["name"], r["pid"]), []).append((float(r["t_s"]), int(r["rss_kb"])))
+    print("process (pid)                     samples  span_s  rss_after_warmup_kB  rss_end_kB  growth_kB  kB/min")
+    ends = {}
+    for (name, pid), s in sorted(by.items()):
+        w = [x for x in s if x[0] >= warmup] or s
+        span = w[-1][0] - w[0][0]
+        growth = w[-1][1] - w[0][1]
+        rate = growth / (span / 60.0) if span > 0 else 0.0
+        print(f"{name + ' (' + pid + ')':33s} {len(s):7d} {span:7.0f} {w[0][1]:20d} {w[-1][1]:11d} {growth:10d} {rate:7.1f}")
+        ends.setdefault(name.split(":")[0], []).append(max(x[1] for x in s))
+    return ends
+
+
+def recovery(faults):
+    kinds = {"restart-central": "fleet_resumed_after_s", "kill-onboard": "moving_again_after_s"}
+    for kind, key in kinds.items():
+        fs = [f for f in faults if f.get("fault", "").startswith(kind)]
+        if not fs:
+            continue
+        times = [f[key] for f in fs if f.get("pass") and key in f]
+        fast = [t for t in times if t <= RECOVERY_GOAL_S]
+        print(f"{kind}: {len(fs)}; recovered {len(times)}, within {RECOVERY_GOAL_S:.0f} s {len(fast)} "
+              f"({100.0 * len(fast) / len(fs):.0f} %); times [s] " + ", ".join(f"{t:.1f}" for t in times))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("out")
+    ap.add_argument("--status", type=int, default=0)
+    ap.add_argument("--warmup", type=float, default=60.0)
+    a = ap.parse_args()
+    ends = rss_table(a.out, a.warmup)
+    onboard = ends.get("pecman-onboard", [])
+    if onboard:
+        over = sum(1 for k in onboard if k > ONBOARD_RSS_GOAL_KB)
+        print(f"pecman-onboard peak RSS per life: {min(onboard)}-{max(onboard)} kB, "
+              f"{over} of {len(onboard)} lives above 16 MiB")
+    try:
+        m = json.load(open(a.out + "/demo/metrics.json"))
+    except (OSError, ValueError) as e:
+        print("no metrics.json:", e)
+        return 1
+    faults = m.get("faults", [])
+    bad = [f for f in faults if not f.get("pass")]
+    print(f"launcher exit status {a.status}; end: {m['end_reason']}; success {m['success']}")
+    print(f"legs driven per robot: {m.get('patrol_legs')}; e-stops {m['estops']} {json.dumps(m['estops_by_reason'])}; "
+          f"operator resets {m['resets_requested']}; wall collisions {m['wall_collisions']}")
+    gap = lambda g: "none" if g is None else f"{g:.3f} m"
+    print(f"robot-robot contacts {m.get('robot_contacts')} (smallest gap {gap(m.get('min_robot_gap_m'))}); "
+          f"robot-pedestrian contacts {m.get('pedestrian_contacts')}, the robot driving towards the pedestrian in "
+          f"{m.get('pedestrian_contacts_driving', '?')} (smallest gap {gap(m.get('min_pedestrian_gap_m'))})")
+    print(f"faults: {len(faults)} injected, {len(bad)} without recovery" + "".join("\n  " + json.dumps(f) for f in bad))
+    recovery(faults)
+    unclean = [p["name"] for p in m["processes"] if not p["clean_exit"]]
+    print("processes that did not exit cleanly at the end:", unclean or "none")
+    return 0 if a.status == 0 and not bad and not unclean else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
