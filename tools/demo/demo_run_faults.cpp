@@ -164,6 +164,10 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
       const bool central_fault = f.spec.kind != FaultSpec::Kind::kContMotor;
       if (f.settle_at < 0 && (!central_fault || v.central_hb_t > f.t_real + 0.3)) {
         if (central_fault) f.result["heartbeat_after_s"] = v.central_hb_t - f.t_real;
+        // The operator re-sends the current goals as soon as the new central
+        // beats (it starts from its config's goals), and twice more in case
+        // its goal readers were not matched yet.
+        if (central_fault && o_.patrol) republish_at_ = {monoNow() + 0.2, monoNow() + 1.5, monoNow() + 4.0};
         f.settle_at = monoNow() + 1.0;
       }
       if (f.settle_at > 0 && !f.settled && monoNow() >= f.settle_at) {
