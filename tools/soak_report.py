@@ -2,14 +2,15 @@
 """The report of a tools/soak.sh run (report.txt), from its rss.csv and the
 demo's metrics.json. Also usable on its own:
 
-    tools/soak_report.py OUT_DIR [--status N] [--warmup S]
+    tools/soak_report.py OUT_DIR [--status N] [--warmup S] [--plot PNG]
 
 Prints per process the RSS after the warm-up, at the end and the growth; the
 launcher's verdict; e-stops, resets, collisions and contacts; every fault and
 whether it recovered, with the recovery times per kind (central restarts:
 every robot driving again; onboard kills: that robot moving again) and how
 many within 10 s (issue 21 item 6); the onboard RSS at the ends of its lives
-against 16 MiB. Exit status 1 if the launcher failed, a fault did not
+against 16 MiB. --plot draws the RSS of every process life over time (needs
+python3-matplotlib). Exit status 1 if the launcher failed, a fault did not
 recover or a process did not exit cleanly."""
 import argparse
 import csv
@@ -37,6 +38,36 @@ def rss_table(out, warmup):
     return ends
 
 
+def plot(out, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = list(csv.DictReader(open(out + "/rss.csv")))
+    lives = {}
+    for r in rows:
+        lives.setdefault((r["name"], r["pid"]), []).append((float(r["t_s"]) / 60.0, int(r["rss_kb"]) / 1024.0))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    colours = {}
+    for (name, pid), s in sorted(lives.items()):
+        kind = name.split(":")[0]
+        if kind not in ("pecman-central", "pecman-onboard", "pecman-world"):
+            continue
+        ax = axes[1] if kind == "pecman-onboard" else axes[0]
+        c = colours.setdefault(name, "C%d" % (len(colours) % 10))
+        label = name if name not in [h.get_label() for h in ax.get_lines()] else None
+        ax.plot([x for x, _ in s], [y for _, y in s], color=c, lw=1, label=label)
+    axes[0].set_title("pecman-central (one line per life) and pecman-world")
+    axes[1].set_title("pecman-onboard (one line per life)")
+    axes[1].axhline(16.0, color="k", ls="--", lw=0.8, label="16 MiB")
+    for ax in axes:
+        ax.set_xlabel("minutes since start")
+        ax.set_ylabel("RSS [MiB]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
 def recovery(faults):
     kinds = {"restart-central": "fleet_resumed_after_s", "kill-onboard": "moving_again_after_s"}
     for kind, key in kinds.items():
@@ -54,7 +85,10 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--status", type=int, default=0)
     ap.add_argument("--warmup", type=float, default=60.0)
+    ap.add_argument("--plot", help="write the RSS plot to this PNG")
     a = ap.parse_args()
+    if a.plot:
+        plot(a.out, a.plot)
     ends = rss_table(a.out, a.warmup)
     onboard = ends.get("pecman-onboard", [])
     if onboard:

@@ -22,3 +22,8 @@ pecman_add_dds_test(demo_sample_drop_test
 add_test(NAME demo_metrics_table
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/metrics_table_test.sh ${PROJECT_SOURCE_DIR}/tools/demo/metrics_table.py)
 set_tests_properties(demo_metrics_table PROPERTIES LABELS unit)
+
+# docs/RELIABILITY.md's soak numbers come from tools/soak_report.py.
+add_test(NAME soak_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_report_test.sh ${PROJECT_SOURCE_DIR}/tools/soak_report.py)
+set_tests_properties(soak_report PROPERTIES LABELS unit)

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# tools/soak_report.py: the soak report's numbers (docs/RELIABILITY.md
+# "Soak") from a run directory written here: RSS per life and growth, the
+# onboard lives above 16 MiB, e-stops, contacts, and the recovery times per
+# fault kind with the share within 10 s; a fault without recovery fails.
+set -euo pipefail
+script=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+mkdir -p "$dir/demo"
+cat > "$dir/rss.csv" <<'CSV'
+t_s,pid,name,rss_kb
+0,10,pecman-central,60000
+60,10,pecman-central,61000
+120,10,pecman-central,61100
+0,20,pecman-onboard:robot1,15000
+60,20,pecman-onboard:robot1,16000
+120,20,pecman-onboard:robot1,17000
+60,21,pecman-onboard:robot2,11000
+120,21,pecman-onboard:robot2,11500
+CSV
+cat > "$dir/demo/metrics.json" <<'JSON'
+{"end_reason": "patrol done", "success": true, "patrol_legs": [3, 2], "estops": 1,
+ "estops_by_reason": {"motor controller heartbeat lost": 1}, "resets_requested": 1, "wall_collisions": 0,
+ "robot_contacts": 0, "min_robot_gap_m": 0.08, "pedestrian_contacts": 5, "pedestrian_contacts_driving": 1,
+ "min_pedestrian_gap_m": -0.2,
+ "faults": [{"fault": "kill-onboard:robot1@60", "pass": true, "moving_again_after_s": 4.2},
+            {"fault": "restart-central@120", "pass": true, "fleet_resumed_after_s": 6.5},
+            {"fault": "restart-central@240", "pass": true, "fleet_resumed_after_s": 12.0}],
+ "processes": [{"name": "central", "clean_exit": true}]}
+JSON
+out=$("$script" "$dir" --warmup 60)
+echo "$out"
+expect() { grep -qF -- "$1" <<<"$out" || { echo "missing: $1" >&2; exit 1; }; }
+expect "pecman-central (10)                     3      60                61000       61100        100   100.0"
+expect "pecman-onboard peak RSS per life: 11500-17000 kB, 1 of 2 lives above 16 MiB"
+expect "e-stops 1 {\"motor controller heartbeat lost\": 1}; operator resets 1; wall collisions 0"
+expect "robot-pedestrian contacts 5, the robot driving towards the pedestrian in 1 (smallest gap -0.200 m)"
+expect "restart-central: 2; recovered 2, within 10 s 1 (50 %); times [s] 6.5, 12.0"
+expect "kill-onboard: 1; recovered 1, within 10 s 1 (100 %); times [s] 4.2"
+# A fault that did not recover fails the report.
+sed -i 's/"pass": true, "fleet_resumed_after_s": 12.0/"pass": false, "timed_out_s": 40.0/' "$dir/demo/metrics.json"
+if "$script" "$dir" >/dev/null; then echo "a fault without recovery must fail" >&2; exit 1; fi
+echo ok
