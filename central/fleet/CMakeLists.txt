@@ -2,13 +2,12 @@
 # ingest, the per-robot planning cycle, logger: no DDS, starts no threads),
 # pecman::fleet (the threaded DDS server) and the pecman-central executable.
 # See docs/CENTRAL.md.
-find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 pecman_add_library(fleet_core
   SOURCES log.cpp yaml_reader.cpp config.cpp delta_log.cpp fleet_state.cpp fleet_ingest.cpp robot_planner.cpp
   DEPS pecman::planner pecman::coord pecman::mapping pecman::core
-  PRIVATE_DEPS pecman::infra_yaml yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml)
 
 pecman_add_library(fleet
   SOURCES server.cpp server_rx.cpp server_plan.cpp

@@ -406,16 +406,11 @@ Result<FleetConfig> parseConfig(std::string_view yaml, std::string_view source) 
   c.source = std::string(source);
   auto root = infra::parseYaml(yaml, source);  // duplicate keys refused here
   if (!root) return root.error();
-  if (!root->IsMap())
+  if (!root->root().isMap())
     return core::makeError(infra::printable(c.source) +
                            ": expected a YAML mapping at the top level");
-  try {
-    if (auto e = readSections(Reader(*root, "", c.source), c); !e)
-      return infra::printableError(e.error());
-  } catch (const YAML::Exception& e) {
-    return infra::printableError(
-        core::makeError(c.source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
-  }
+  if (auto e = readSections(Reader(root->root(), "", c.source), c); !e)
+    return infra::printableError(e.error());
   if (auto e = validate(c); !e) return infra::printableError(e.error());
   return c;
 }

@@ -1,10 +1,8 @@
 // Strict YAML field reading for the server config: every value is read
 // through a Reader that knows its key path ("robots[1].transform.yaw"), so
 // each error names the key; unknown keys are errors (typos never pass
-// silently). Internal to pecman::fleet (config.cpp); yaml-cpp stays private.
+// silently). Internal to pecman::fleet (config.cpp).
 #pragma once
-
-#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <initializer_list>
@@ -12,17 +10,18 @@
 #include <string_view>
 
 #include "shared/core/result.hpp"
+#include "shared/infra/yaml_node.hpp"
 
 namespace pecman::fleet::detail {
 
 class Reader {
  public:
-  Reader(YAML::Node node, std::string path, std::string source)
-      : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+  Reader(infra::YamlNode node, std::string path, std::string source)
+      : node_(node), path_(std::move(path)), source_(std::move(source)) {}
 
   const std::string& path() const { return path_; }
-  bool isMap() const { return node_.IsMap(); }
-  bool isSequence() const { return node_.IsSequence(); }
+  bool isMap() const { return node_.isMap(); }
+  bool isSequence() const { return node_.isSequence(); }
   std::size_t size() const { return node_.size(); }
   bool has(std::string_view key) const;
   /// The child map/sequence entry (its path extended).
@@ -46,7 +45,7 @@ class Reader {
 
  private:
   core::Result<std::string> scalar(std::string_view key) const;
-  YAML::Node node_;
+  infra::YamlNode node_;
   std::string path_;
   std::string source_;
 };

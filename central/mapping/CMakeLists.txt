@@ -1,14 +1,13 @@
 # Map ingest: ROS map_server maps -> occupancy grids -> wall segments -> deltas.
-# Links core, OpenCV and yaml-cpp; never DDS (see docs/MAPPING.md).
+# Links core, OpenCV and infra_yaml (libyaml); never DDS (see docs/MAPPING.md).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
-find_package(yaml-cpp REQUIRED)
 
 pecman_add_library(mapping
   SOURCES map_yaml.cpp map_image.cpp pnm_decode.cpp map_loader.cpp
           wall_cells.cpp polyline.cpp grid_walls.cpp wall_diff.cpp wall_ingest.cpp
           map_walls.cpp
   DEPS pecman::core
-  PRIVATE_DEPS pecman::infra_yaml opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc)
 
 # Synthetic grids for tests and benchmarks (test-only; no OpenCV).
 pecman_add_library(mapping_testing

@@ -1,9 +1,6 @@
 #include "central/mapping/map_yaml.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -12,6 +9,7 @@
 
 #include "shared/infra/text.hpp"
 #include "shared/infra/yaml_document.hpp"
+#include "shared/infra/yaml_scalar.hpp"
 
 namespace pecman::mapping {
 namespace {
@@ -54,48 +52,47 @@ const char* nearKnownKey(std::string_view key) {
 
 // Line of a node (1-based); null values have no useful mark: the fallback
 // (the key's line) is used for them.
-int lineOf(const YAML::Node& node, int fallback) {
-  if (node.IsNull()) return fallback;
-  const int l = node.Mark().line;
-  return l >= 0 ? l + 1 : fallback;
+int lineOf(const infra::YamlNode& node, int fallback) {
+  if (node.isNull()) return fallback;
+  return node.line() > 0 ? node.line() : fallback;
 }
 
-// Strict number: the whole scalar, finite, optional leading '+'.
+// Strict number: the whole scalar, finite (infra::yamlNumber spellings).
 bool toNumber(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, out);
-  return !s.empty() && ec == std::errc() && ptr == end && std::isfinite(out);
+  const auto v = infra::yamlNumber(s);
+  if (!v || !std::isfinite(*v)) return false;
+  out = *v;
+  return true;
 }
 
-std::string shown(const YAML::Node& node) {
-  if (node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a mapping";
-  return "nothing";
+std::string shown(const infra::YamlNode& node) {
+  if (node.isNull()) return "nothing";
+  if (node.isScalar()) return "'" + node.text() + "'";
+  if (node.isSequence()) return "a list";
+  return "a mapping";
 }
 
 class Reader {
  public:
   explicit Reader(std::string_view source) : source_(source) {}
 
-  core::Result<MapYaml> read(const YAML::Node& doc) {
-    if (!doc.IsMap()) {
+  core::Result<MapYaml> read(const infra::YamlNode& doc) {
+    if (!doc.isMap()) {
       return fail(source_, lineOf(doc, 1),
                   "expected a mapping of map_server keys (image, resolution, origin, ...), got " +
                       shown(doc));
     }
     std::map<std::string, int> seen;  // key -> line (infra::parseYaml refused duplicates)
-    for (auto it = doc.begin(); it != doc.end(); ++it) {
-      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
-      const int line = lineOf(it->first, 1);
+    for (std::size_t i = 0; i < doc.size(); ++i) {
+      const infra::YamlNode k = doc.key(i);
+      const std::string key = k.isScalar() ? k.text() : std::string("?");
+      const int line = lineOf(k, 1);
       if (!isKnown(key)) {
         if (auto bad = unknownKey(key, line)) return *bad;
         continue;
       }
       seen.emplace(key, line);
-      if (auto bad = readKey(key, it->second, line)) return *bad;
+      if (auto bad = readKey(key, doc.value(i), line)) return *bad;
     }
     for (const char* required : {"image", "resolution", "origin"}) {
       if (!seen.count(required)) return missing(required);
@@ -136,7 +133,7 @@ class Reader {
     return fail(source_, 0, "missing required key '" + key + "' (" + what + ")");
   }
 
-  std::optional<core::Error> readKey(const std::string& key, const YAML::Node& v, int line) {
+  std::optional<core::Error> readKey(const std::string& key, const infra::YamlNode& v, int line) {
     if (key == "image") return readImage(v, line);
     if (key == "resolution") return readResolution(v, line);
     if (key == "origin") return readOrigin(v, line);
@@ -146,25 +143,25 @@ class Reader {
                          key == "occupied_thresh" ? out_.occupied_thresh : out_.free_thresh);
   }
 
-  std::optional<core::Error> number(const std::string& what, const YAML::Node& v, int line,
+  std::optional<core::Error> number(const std::string& what, const infra::YamlNode& v, int line,
                                     double& out) const {
-    if (!v.IsScalar() || !toNumber(v.Scalar(), out)) {
+    if (!v.isScalar() || !toNumber(v.text(), out)) {
       return fail(source_, lineOf(v, line), what + ": expected a finite number, got " + shown(v));
     }
     return std::nullopt;
   }
 
-  std::optional<core::Error> readImage(const YAML::Node& v, int line) {
-    if (!v.IsScalar() || v.Scalar().empty()) {
+  std::optional<core::Error> readImage(const infra::YamlNode& v, int line) {
+    if (!v.isScalar() || v.text().empty()) {
       return fail(source_, lineOf(v, line),
                   "key 'image': expected the image file name, got " + shown(v));
     }
-    out_.image = v.Scalar();
+    out_.image = v.text();
     out_.image_line = line;
     return std::nullopt;
   }
 
-  std::optional<core::Error> readResolution(const YAML::Node& v, int line) {
+  std::optional<core::Error> readResolution(const infra::YamlNode& v, int line) {
     if (auto bad = number("key 'resolution'", v, line, out_.resolution)) return bad;
     if (!(out_.resolution > 0.0) || out_.resolution > kMaxResolution) {
       return fail(source_, lineOf(v, line),
@@ -173,10 +170,10 @@ class Reader {
     return std::nullopt;
   }
 
-  std::optional<core::Error> readOrigin(const YAML::Node& v, int line) {
-    if (!v.IsSequence() || v.size() != 3) {
+  std::optional<core::Error> readOrigin(const infra::YamlNode& v, int line) {
+    if (!v.isSequence() || v.size() != 3) {
       const std::string got =
-          v.IsSequence() ? std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s")
+          v.isSequence() ? std::to_string(v.size()) + " element" + (v.size() == 1 ? "" : "s")
                          : shown(v);
       return fail(source_, lineOf(v, line),
                   "key 'origin': expected [x, y, yaw] (3 numbers), got " + got);
@@ -188,23 +185,24 @@ class Reader {
                                 : i == 1 ? "y"
                                          : "yaw") +
                                ")";
-      if (auto bad = number(what, v[i], line, xyz[i])) return bad;
+      if (auto bad = number(what, v.item(i), line, xyz[i])) return bad;
       if (i < 2 && std::abs(xyz[i]) > kMaxOriginMagnitude) {
-        return fail(source_, lineOf(v[i], line),
-                    what + ": expected metres within +-1e6, got " + shown(v[i]));
+        return fail(source_, lineOf(v.item(i), line),
+                    what + ": expected metres within +-1e6, got " + shown(v.item(i)));
       }
     }
     out_.origin = core::Pose2{xyz[0], xyz[1], xyz[2]};
     return std::nullopt;
   }
 
-  std::optional<core::Error> readNegate(const YAML::Node& v, int line) {
-    const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+  std::optional<core::Error> readNegate(const infra::YamlNode& v, int line) {
+    const std::string s = v.isScalar() ? v.text() : std::string();
     double num = -1.0;
     const bool numeric = toNumber(s, num);  // 0, 1, 0.0, 1.0 ...
-    if ((numeric && num == 0.0) || s == "false" || s == "False" || s == "FALSE") {
+    const auto flag = infra::yamlBool(s);
+    if ((numeric && num == 0.0) || (flag && !*flag)) {
       out_.negate = false;
-    } else if ((numeric && num == 1.0) || s == "true" || s == "True" || s == "TRUE") {
+    } else if ((numeric && num == 1.0) || (flag && *flag)) {
       out_.negate = true;
     } else {
       return fail(source_, lineOf(v, line),
@@ -213,8 +211,8 @@ class Reader {
     return std::nullopt;
   }
 
-  std::optional<core::Error> readMode(const YAML::Node& v, int line) {
-    const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+  std::optional<core::Error> readMode(const infra::YamlNode& v, int line) {
+    const std::string s = v.isScalar() ? v.text() : std::string();
     if (s == "trinary") {
       out_.mode = MapMode::kTrinary;
     } else if (s == "scale") {
@@ -228,7 +226,7 @@ class Reader {
     return std::nullopt;
   }
 
-  std::optional<core::Error> readThreshold(const std::string& key, const YAML::Node& v, int line,
+  std::optional<core::Error> readThreshold(const std::string& key, const infra::YamlNode& v, int line,
                                            double& out) const {
     if (auto bad = number("key '" + key + "'", v, line, out)) return bad;
     if (out < 0.0 || out > 1.0) {
@@ -259,11 +257,7 @@ const char* modeName(MapMode mode) {
 core::Result<MapYaml> parseMapYaml(std::string_view text, std::string_view source) {
   auto doc = infra::parseYaml(text, source, kMaxMapYamlBytes);  // duplicates refused here
   if (!doc) return doc.error();
-  try {
-    return Reader(source).read(*doc);
-  } catch (const YAML::Exception& e) {
-    return fail(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
-  }
+  return Reader(source).read(doc->root());
 }
 
 }  // namespace pecman::mapping

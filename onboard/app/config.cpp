@@ -336,7 +336,7 @@ core::Result<OnboardConfig> parseConfig(std::string_view yaml, std::string_view 
   auto doc = infra::parseYaml(yaml, source);  // duplicate keys refused here
   if (!doc) return doc.error();
   try {
-    YamlSection root(std::optional<YAML::Node>(*doc), "", c.source);
+    YamlSection root(doc->root(), "", c.source);
     readRobot(root, c, ov);
     readNames(root, c);
     readDds(root, c);

@@ -1,9 +1,9 @@
 #include "onboard/app/yaml_section.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+
+#include "shared/infra/yaml_scalar.hpp"
 
 namespace pecman::onboard::app {
 namespace {
@@ -16,56 +16,47 @@ std::string num(double v) {
 
 }  // namespace
 
-YamlSection::YamlSection(std::optional<YAML::Node> node, std::string path, std::string source)
+YamlSection::YamlSection(infra::YamlNode node, std::string path, std::string source)
     : path_(std::move(path)), source_(std::move(source)) {
-  if (!node || !node->IsDefined() || node->IsNull()) return;
-  if (!node->IsMap()) {
-    throw ConfigError(where(*node) + (path_.empty() ? std::string("document") : path_) +
+  if (node.isNull()) return;
+  if (!node.isMap()) {
+    throw ConfigError(where(node) + (path_.empty() ? std::string("document") : path_) +
                       ": expected a mapping (key: value lines)");
   }
-  node_ = std::move(node);
+  node_ = node;
 }
 
 std::string YamlSection::keyPath(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-std::string YamlSection::where(const YAML::Node& n) const {
-  const YAML::Mark m = n.IsDefined() ? n.Mark() : YAML::Mark::null_mark();
-  if (m.is_null()) return source_ + ": ";
-  return source_ + ":" + std::to_string(m.line + 1) + ": ";
+std::string YamlSection::where(const infra::YamlNode& n) const {
+  if (n.line() <= 0) return source_ + ": ";
+  return source_ + ":" + std::to_string(n.line()) + ": ";
 }
 
 void YamlSection::fail(const std::string& key, const std::string& what) const {
   std::string at = source_ + ": ";
-  if (node_) {
-    const YAML::Node& map = *node_;
-    const YAML::Node n = map[key];
-    at = where(n.IsDefined() ? n : map);
+  if (node_.exists()) {
+    const infra::YamlNode n = node_.find(key);
+    at = where(n.exists() ? n : node_);
   }
   throw ConfigError(at + keyPath(key) + ": " + what);
 }
 
-std::string YamlSection::scalarText(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
-  if (n.IsSequence()) return "[a list]";
-  if (n.IsMap()) return "{a mapping}";
+std::string YamlSection::scalarText(const infra::YamlNode& n) {
+  if (n.isScalar()) return n.text();
+  if (n.isSequence()) return "[a list]";
+  if (n.isMap()) return "{a mapping}";
   return "null";
 }
 
-bool YamlSection::has(const std::string& key) const {
-  if (!node_) return false;
-  const YAML::Node& map = *node_;
-  return map[key].IsDefined() && !map[key].IsNull();
-}
+bool YamlSection::has(const std::string& key) const { return !node_.find(key).isNull(); }
 
-std::optional<YAML::Node> YamlSection::get(const std::string& key) {
+infra::YamlNode YamlSection::get(const std::string& key) {
   used_.insert(key);
-  if (!node_) return std::nullopt;
-  const YAML::Node& map = *node_;  // const: operator[] must not insert
-  const YAML::Node n = map[key];
-  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
-  return n;
+  const infra::YamlNode n = node_.find(key);
+  return n.isNull() ? infra::YamlNode() : n;
 }
 
 YamlSection YamlSection::section(const std::string& key) {
@@ -74,19 +65,17 @@ YamlSection YamlSection::section(const std::string& key) {
 
 std::optional<double> YamlSection::optNumber(const std::string& key, double lo, double hi,
                                              const char* unit) {
-  const auto got = get(key);
-  if (!got) return std::nullopt;
-  const YAML::Node& n = *got;
+  const infra::YamlNode n = get(key);
+  if (!n.exists()) return std::nullopt;
   const std::string range = "a number in [" + num(lo) + ", " + num(hi) +
                             "]" + (unit && *unit ? std::string(" ") + unit : std::string());
-  if (!n.IsScalar()) fail(key, "expected " + range + ", got " + scalarText(n));
-  const std::string s = n.Scalar();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end == s.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+  if (!n.isScalar()) fail(key, "expected " + range + ", got " + scalarText(n));
+  const std::string& s = n.text();
+  const auto v = infra::yamlNumber(s);
+  if (!v || !std::isfinite(*v) || *v < lo || *v > hi) {
     fail(key, "expected " + range + ", got '" + s + "'");
   }
-  return v;
+  return *v;
 }
 
 double YamlSection::number(const std::string& key, double def, double lo, double hi,
@@ -96,19 +85,14 @@ double YamlSection::number(const std::string& key, double def, double lo, double
 
 std::optional<std::int64_t> YamlSection::optInteger(const std::string& key, std::int64_t lo,
                                                     std::int64_t hi) {
-  const auto got = get(key);
-  if (!got) return std::nullopt;
-  const YAML::Node& n = *got;
+  const infra::YamlNode n = get(key);
+  if (!n.exists()) return std::nullopt;
   const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!n.IsScalar()) fail(key, "expected " + range + ", got " + scalarText(n));
-  const std::string s = n.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 0);
-  if (s.empty() || end == s.c_str() || *end != '\0' || errno != 0 || v < lo || v > hi) {
-    fail(key, "expected " + range + ", got '" + s + "'");
-  }
-  return static_cast<std::int64_t>(v);
+  if (!n.isScalar()) fail(key, "expected " + range + ", got " + scalarText(n));
+  const std::string& s = n.text();
+  const auto v = infra::yamlInteger(s);
+  if (!v || *v < lo || *v > hi) fail(key, "expected " + range + ", got '" + s + "'");
+  return static_cast<std::int64_t>(*v);
 }
 
 std::int64_t YamlSection::integer(const std::string& key, std::int64_t def, std::int64_t lo,
@@ -117,21 +101,18 @@ std::int64_t YamlSection::integer(const std::string& key, std::int64_t def, std:
 }
 
 bool YamlSection::boolean(const std::string& key, bool def) {
-  const auto got = get(key);
-  if (!got) return def;
-  const YAML::Node& n = *got;
-  const std::string s = n.IsScalar() ? n.Scalar() : scalarText(n);
-  if (s == "true" || s == "yes" || s == "on") return true;
-  if (s == "false" || s == "no" || s == "off") return false;
+  const infra::YamlNode n = get(key);
+  if (!n.exists()) return def;
+  const std::string s = n.isScalar() ? n.text() : scalarText(n);
+  if (const auto b = infra::yamlBool(n.isScalar() ? s : std::string())) return *b;
   fail(key, "expected true or false, got '" + s + "'");
 }
 
 std::string YamlSection::text(const std::string& key, const std::string& def) {
-  const auto got = get(key);
-  if (!got) return def;
-  const YAML::Node& n = *got;
-  if (!n.IsScalar()) fail(key, "expected a string, got " + scalarText(n));
-  return n.Scalar();
+  const infra::YamlNode n = get(key);
+  if (!n.exists()) return def;
+  if (!n.isScalar()) fail(key, "expected a string, got " + scalarText(n));
+  return n.text();
 }
 
 std::string YamlSection::choice(const std::string& key, const std::string& def,
@@ -147,27 +128,27 @@ std::string YamlSection::choice(const std::string& key, const std::string& def,
 
 std::vector<std::string> YamlSection::list(const std::string& key,
                                            const std::vector<std::string>& def) {
-  const auto got = get(key);
-  if (!got) return def;
-  const YAML::Node& n = *got;
-  if (n.IsScalar()) return {n.Scalar()};
-  if (!n.IsSequence()) fail(key, "expected a list of names, got " + scalarText(n));
+  const infra::YamlNode n = get(key);
+  if (!n.exists()) return def;
+  if (n.isScalar()) return {n.text()};
+  if (!n.isSequence()) fail(key, "expected a list of names, got " + scalarText(n));
   std::vector<std::string> out;
-  for (const auto& e : n) {
-    if (!e.IsScalar()) fail(key, "expected a list of names, got an element " + scalarText(e));
-    out.push_back(e.Scalar());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const infra::YamlNode e = n.item(i);
+    if (!e.isScalar()) fail(key, "expected a list of names, got an element " + scalarText(e));
+    out.push_back(e.text());
   }
   return out;
 }
 
 void YamlSection::finish() const {
-  if (!node_) return;
-  for (const auto& kv : *node_) {
-    const std::string k = kv.first.Scalar();
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    const infra::YamlNode key = node_.key(i);
+    const std::string& k = key.text();
     if (used_.count(k) == 0) {
       std::string known;
       for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
-      throw ConfigError(where(kv.first) + keyPath(k) + ": unknown key (known here: " + known + ")");
+      throw ConfigError(where(key) + keyPath(k) + ": unknown key (known here: " + known + ")");
     }
   }
 }

@@ -8,14 +8,14 @@
 // is used after start-up.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdint>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "shared/infra/yaml_node.hpp"
 
 namespace pecman::onboard::app {
 
@@ -26,9 +26,9 @@ class ConfigError : public std::runtime_error {
 
 class YamlSection {
  public:
-  /// node: a mapping, or nullopt/null (then every key takes its default).
+  /// node: a mapping, or absent/null (then every key takes its default).
   /// path: "" for the document root, else "follower", "can", ...
-  YamlSection(std::optional<YAML::Node> node, std::string path, std::string source);
+  YamlSection(infra::YamlNode node, std::string path, std::string source);
 
   bool has(const std::string& key) const;
   /// A nested mapping (absent = empty). Marks the key used.
@@ -54,11 +54,11 @@ class YamlSection {
   std::string keyPath(const std::string& key) const;
 
  private:
-  std::optional<YAML::Node> get(const std::string& key);
-  std::string where(const YAML::Node& n) const;
-  static std::string scalarText(const YAML::Node& n);
+  infra::YamlNode get(const std::string& key);  // absent for a missing or null value
+  std::string where(const infra::YamlNode& n) const;
+  static std::string scalarText(const infra::YamlNode& n);
 
-  std::optional<YAML::Node> node_;  // a mapping or nullopt
+  infra::YamlNode node_;  // a mapping or absent
   std::string path_;
   std::string source_;
   std::set<std::string> used_;

@@ -1,6 +1,6 @@
 // Untrusted text in messages and text-format helpers.
 //
-// Anything read from a user file (a key, a value, a path, yaml-cpp's own
+// Anything read from a user file (a key, a value, a path, libyaml's own
 // message about it) may hold control bytes: an escape sequence would be
 // interpreted by the terminal that shows the error. printable() is applied
 // to every loader's error message before it leaves the loader.

@@ -4,11 +4,16 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The generated configs' YAML tree and emitter (unit-tested alone).
+pecman_add_library(demo_yaml
+  SOURCES demo_yaml.cpp
+  DEPS pecman::infra_yaml)
+
 pecman_add_library(demo_launch
   SOURCES demo_options.cpp demo_config.cpp child_process.cpp observer.cpp can_watch.cpp
           demo_metrics.cpp demo_render.cpp demo_run.cpp demo_run_faults.cpp
   DEPS pecman::world pecman::sim pecman::dds pecman::msg pecman::can_driver pecman::cli
-       nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+       pecman::demo_yaml pecman::infra_yaml nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(pecman_demo_launch PRIVATE PECMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(pecman-demo main.cpp)

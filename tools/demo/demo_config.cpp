@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "shared/infra/yaml_document.hpp"
+#include "tools/demo/demo_yaml.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/world/world_builder.hpp"
 #include "tools/world/world_config.hpp"
@@ -112,26 +113,32 @@ namespace {
 // The shipped file (REPO/config/NAME): the demo runs with the one set of
 // settings a robot gets and replaces only what a run must set (docs/DEMO.md
 // "Settings").
-core::Result<YAML::Node> shipped(const DemoOptions& o, const char* name) {
+core::Result<YamlTree> shipped(const DemoOptions& o, const char* name) {
   auto n = infra::loadYamlFile(o.repo_dir + "/config/" + name);
   if (!n) return core::makeError("shipped config: " + n.error().message);
-  if (!n->IsMap()) return core::makeError("shipped config " + o.repo_dir + "/config/" + name + ": not a mapping");
-  return *n;
+  if (!n->root().isMap()) return core::makeError("shipped config " + o.repo_dir + "/config/" + name + ": not a mapping");
+  return YamlTree::fromNode(n->root());
 }
 
-std::string emit(const YAML::Node& n, const char* from, const std::string& replaced) {
-  YAML::Emitter e;
-  e << n;
+std::string emit(const YamlTree& n, const char* from, const std::string& replaced) {
   return std::string("# written by pecman-demo (tools/demo): config/") + from + " with only these keys set for the run:\n# " +
-         replaced + "\n" + e.c_str() + "\n";
+         replaced + "\n" + emitYaml(n);
 }
 
-YAML::Node xy(double x, double y) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  n.push_back(x);
-  n.push_back(y);
-  return n;
+YamlTree poseMap(const core::Pose2& p) {
+  return YamlTree::flowMap({{"x", YamlTree::number(p.x)}, {"y", YamlTree::number(p.y)}, {"yaw", YamlTree::number(p.yaw)}});
+}
+
+YamlTree robotsList(const DemoWorld& w) {
+  YamlTree robots;
+  for (const DemoRobot& r : w.robots) {
+    YamlTree n;
+    n["name"] = YamlTree::text(r.name);
+    n["transform"] = poseMap(r.transform);
+    n["goal"] = YamlTree::flowList({YamlTree::number(r.goal.x()), YamlTree::number(r.goal.y())});
+    robots.push(std::move(n));
+  }
+  return robots;
 }
 
 }  // namespace
@@ -139,61 +146,46 @@ YAML::Node xy(double x, double y) {
 core::Result<std::string> centralYaml(const DemoOptions& o, const DemoWorld& w, const RunLayout& l) {
   auto doc = shipped(o, "central.yaml");
   if (!doc) return doc.error();
-  YAML::Node y = *doc;
+  YamlTree& y = *doc;
   const core::Box& b = w.walls.bounds();
-  y["dds"]["domain_id"] = l.domain;
-  y["dds"]["config"] = l.dds_uri;
-  YAML::Node bounds(YAML::NodeType::Sequence);
-  bounds.SetStyle(YAML::EmitterStyle::Flow);
-  for (const double v : {b.min.x() - 1, b.min.y() - 1, b.max.x() + 1, b.max.y() + 1}) bounds.push_back(v);
-  y["planning"]["bounds"] = bounds;
-  y["planning"]["seed"] = o.seed;
-  y["planning"]["goal_tolerance"] = w.goal_tolerance;
-  y["planning"]["planner"]["step"] = w.step;
-  y["planning"]["planner"]["iterations"] = w.iterations;
+  y["dds"]["domain_id"] = YamlTree::integer(l.domain);
+  y["dds"]["config"] = YamlTree::text(l.dds_uri);
+  std::vector<YamlTree> bounds;
+  for (const double v : {b.min.x() - 1, b.min.y() - 1, b.max.x() + 1, b.max.y() + 1}) bounds.push_back(YamlTree::number(v));
+  y["planning"]["bounds"] = YamlTree::flowList(std::move(bounds));
+  y["planning"]["seed"] = YamlTree::integer(static_cast<std::int64_t>(o.seed));
+  y["planning"]["goal_tolerance"] = YamlTree::number(w.goal_tolerance);
+  y["planning"]["planner"]["step"] = YamlTree::number(w.step);
+  y["planning"]["planner"]["iterations"] = YamlTree::integer(w.iterations);
   std::string replaced =
       "dds.domain_id, dds.config, planning.bounds, planning.seed, planning.goal_tolerance, "
       "planning.planner.step/iterations (the scenario's), coord.seed, robots";
   if (o.clearance) {
-    y["planning"]["planner"]["clearance"] = *o.clearance;
+    y["planning"]["planner"]["clearance"] = YamlTree::number(*o.clearance);
     replaced += ", planning.planner.clearance (--clearance)";
   }
-  y["coord"]["seed"] = o.seed;
-  YAML::Node robots(YAML::NodeType::Sequence);
-  for (const DemoRobot& r : w.robots) {
-    YAML::Node n;
-    n["name"] = r.name;
-    YAML::Node t;
-    t.SetStyle(YAML::EmitterStyle::Flow);
-    t["x"] = r.transform.x;
-    t["y"] = r.transform.y;
-    t["yaw"] = r.transform.yaw;
-    n["transform"] = t;
-    n["goal"] = xy(r.goal.x(), r.goal.y());
-    robots.push_back(n);
-  }
-  y["robots"] = robots;
+  y["coord"]["seed"] = YamlTree::integer(static_cast<std::int64_t>(o.seed));
+  y["robots"] = robotsList(w);
   return emit(y, "central.yaml", replaced);
 }
 
 core::Result<std::string> onboardYaml(const DemoOptions& o, const RunLayout& l) {
   auto doc = shipped(o, "onboard.yaml");
   if (!doc) return doc.error();
-  YAML::Node y = *doc;
-  y["dds"]["domain_id"] = l.domain;
-  y["dds"]["config"] = l.dds_uri;
-  y["can"]["bus"] = "unix:" + l.bus_root + "/{robot}-can";
-  y["can"]["profile"] = "pecman";
+  YamlTree& y = *doc;
+  y["dds"]["domain_id"] = YamlTree::integer(l.domain);
+  y["dds"]["config"] = YamlTree::text(l.dds_uri);
+  y["can"]["bus"] = YamlTree::text("unix:" + l.bus_root + "/{robot}-can");
+  y["can"]["profile"] = YamlTree::text("pecman");
   std::string replaced = "dds.domain_id, dds.config, can.bus, can.profile (one file for every robot: "
                          "pecman-onboard --config onboard.yaml --robot robotK)";
   if (o.zone_estops && !*o.zone_estops) {
-    YAML::Node enabled(YAML::NodeType::Sequence);
-    enabled.SetStyle(YAML::EmitterStyle::Flow);
+    std::vector<YamlTree> enabled;
     for (const char* s : {"plan_stale", "central_lost", "pose_stale", "motor_lost", "motor_fault", "bus_down",
                           "bus_off", "external"}) {
-      enabled.push_back(s);
+      enabled.push_back(YamlTree::text(s));
     }
-    y["supervisor"]["enabled"] = enabled;
+    y["supervisor"]["enabled"] = YamlTree::flowList(std::move(enabled));
     replaced += ", supervisor.enabled (--zone-estops off)";
   }
   return emit(y, "onboard.yaml", replaced);

@@ -1,5 +1,4 @@
 # pecman-world: the software-in-the-loop world simulator (issue 5, docs/WORLD.md).
-find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 # pecman::world: the pure core (config, physics, LiDAR, SLAM grid, encoder
@@ -8,7 +7,7 @@ pecman_add_library(world
   SOURCES yaml_reader.cpp world_config.cpp world_builder.cpp diff_drive.cpp occupancy_builder.cpp
           lidar.cpp world_sim.cpp
   DEPS pecman::sim pecman::mapping pecman::can pecman::core
-  PRIVATE_DEPS pecman::infra_yaml yaml-cpp)
+  PRIVATE_DEPS pecman::infra_yaml)
 
 # pecman::world_node: the process around it (DDS endpoints, CAN listeners,
 # the fixed-rate loop, the recorder).

@@ -185,8 +185,8 @@ core::Result<WorldConfig> parseWorldConfig(std::string_view yaml, std::string_vi
   WorldConfig c;
   c.source = src;
   try {
-    const YAML::Node& doc = *parsed;
-    if (!doc.IsDefined() || doc.IsNull()) {
+    const infra::YamlNode doc = parsed->root();
+    if (doc.isNull()) {
       return core::makeError(infra::printable(src) +
                              ": empty config (expected world: and robots:)");
     }
@@ -200,9 +200,6 @@ core::Result<WorldConfig> parseWorldConfig(std::string_view yaml, std::string_vi
     root.finish();
   } catch (const ConfigError& e) {
     return infra::printableError(core::makeError(e.what()));
-  } catch (const YAML::Exception& e) {
-    return infra::printableError(
-        core::makeError(src + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg));
   }
   return c;
 }

@@ -1,8 +1,9 @@
 #include "tools/world/yaml_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
+
+#include "shared/infra/yaml_scalar.hpp"
 
 namespace pecman::world {
 namespace {
@@ -13,26 +14,26 @@ std::string fmt(double v) {
   return os.str();
 }
 
-bool parseDouble(std::string s, double& out) {
-  if (!s.empty() && s.front() == '+') s.erase(0, 1);
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, out);
-  return !s.empty() && ec == std::errc() && p == end && std::isfinite(out);
+bool parseDouble(const std::string& s, double& out) {
+  const auto v = infra::yamlNumber(s);
+  if (!v || !std::isfinite(*v)) return false;
+  out = *v;
+  return true;
 }
 
-bool parseInt(std::string s, long long& out) {
-  if (!s.empty() && s.front() == '+') s.erase(0, 1);
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, out);
-  return !s.empty() && ec == std::errc() && p == end;
+bool parseInt(const std::string& s, long long& out) {
+  const auto v = infra::yamlInteger(s);
+  if (!v) return false;
+  out = *v;
+  return true;
 }
 
 }  // namespace
 
-YamlReader::YamlReader(const YAML::Node& node, std::string path, std::string source, int fallback_line)
+YamlReader::YamlReader(const infra::YamlNode& node, std::string path, std::string source, int fallback_line)
     : node_(node), path_(std::move(path)), source_(std::move(source)), line_(fallback_line) {
-  if (node_.IsDefined() && !node_.IsNull() && node_.Mark().line >= 0) line_ = node_.Mark().line + 1;
-  if (!node_.IsMap()) {
+  if (!node_.isNull() && node_.line() > 0) line_ = node_.line();
+  if (!node_.isMap()) {
     std::ostringstream os;
     os << source_ << ":" << line_ << ": " << (path_.empty() ? "document" : path_)
        << ": expected a mapping of keys";
@@ -45,12 +46,8 @@ std::string YamlReader::keyPath(const std::string& key) const {
 }
 
 int YamlReader::lineOf(const std::string& key) const {
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.IsScalar() && it->first.Scalar() == key && it->first.Mark().line >= 0) {
-      return it->first.Mark().line + 1;
-    }
-  }
-  return line_;
+  const infra::YamlNode k = node_.findKey(key);
+  return k.line() > 0 ? k.line() : line_;
 }
 
 void YamlReader::fail(const std::string& key, const std::string& what) const {
@@ -59,25 +56,23 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(os.str());
 }
 
-YAML::Node YamlReader::get(const std::string& key) {
+infra::YamlNode YamlReader::get(const std::string& key) {
   asked_.insert(key);
-  const YAML::Node& n = node_;  // const access never inserts
-  return n[key];
+  return node_.find(key);
 }
 
 bool YamlReader::has(const std::string& key) {
-  const YAML::Node v = get(key);
-  return v.IsDefined() && !v.IsNull();
+  return !get(key).isNull();
 }
 
-std::string YamlReader::scalar(const std::string& key, const YAML::Node& v, const char* expected) const {
-  if (!v.IsScalar()) fail(key, std::string("expected ") + expected + ", got a " + (v.IsMap() ? "mapping" : "list"));
-  return v.Scalar();
+std::string YamlReader::scalar(const std::string& key, const infra::YamlNode& v, const char* expected) const {
+  if (!v.isScalar()) fail(key, std::string("expected ") + expected + ", got a " + (v.isMap() ? "mapping" : "list"));
+  return v.text();
 }
 
 std::optional<double> YamlReader::optNumber(const std::string& key, double min, double max) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return std::nullopt;
   const std::string s = scalar(key, v, "a number");
   double d = 0.0;
   if (!parseDouble(s, d)) fail(key, "expected a number, got '" + s + "'");
@@ -90,8 +85,8 @@ double YamlReader::number(const std::string& key, double fallback, double min, d
 }
 
 std::optional<long long> YamlReader::optInteger(const std::string& key, long long min, long long max) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return std::nullopt;
   const std::string s = scalar(key, v, "a whole number");
   long long i = 0;
   if (!parseInt(s, i)) fail(key, "expected a whole number, got '" + s + "'");
@@ -106,28 +101,25 @@ long long YamlReader::integer(const std::string& key, long long fallback, long l
 }
 
 std::uint64_t YamlReader::seed(const std::string& key, std::uint64_t fallback) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return fallback;
   const std::string s = scalar(key, v, "a seed (whole number >= 0)");
-  std::uint64_t u = 0;
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, u);
-  if (s.empty() || ec != std::errc() || p != end) fail(key, "expected a seed (whole number >= 0), got '" + s + "'");
-  return u;
+  const auto u = infra::yamlUnsigned(s);
+  if (!u) fail(key, "expected a seed (whole number >= 0), got '" + s + "'");
+  return *u;
 }
 
 bool YamlReader::boolean(const std::string& key, bool fallback) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return fallback;
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return fallback;
   const std::string s = scalar(key, v, "true or false");
-  if (s == "true" || s == "True" || s == "yes") return true;
-  if (s == "false" || s == "False" || s == "no") return false;
+  if (const auto b = infra::yamlBool(s)) return *b;
   fail(key, "expected true or false, got '" + s + "'");
 }
 
 std::optional<std::string> YamlReader::optText(const std::string& key) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return std::nullopt;
   return scalar(key, v, "text");
 }
 
@@ -147,35 +139,37 @@ std::string YamlReader::choice(const std::string& key, const std::string& fallba
 }
 
 std::optional<YamlReader> YamlReader::map(const std::string& key) {
-  const YAML::Node v = get(key);
-  if (!v.IsDefined() || v.IsNull()) return std::nullopt;
-  if (!v.IsMap()) fail(key, "expected a mapping of keys");
+  const infra::YamlNode v = get(key);
+  if (v.isNull()) return std::nullopt;
+  if (!v.isMap()) fail(key, "expected a mapping of keys");
   return YamlReader(v, keyPath(key), source_, lineOf(key));
 }
 
 std::vector<YamlReader> YamlReader::list(const std::string& key, bool required) {
-  const YAML::Node v = get(key);
+  const infra::YamlNode v = get(key);
   std::vector<YamlReader> out;
-  if (!v.IsDefined() || v.IsNull()) {
+  if (v.isNull()) {
     if (required) fail(key, "missing (expected a list)");
     return out;
   }
-  if (!v.IsSequence()) fail(key, "expected a list ('- ...' items)");
+  if (!v.isSequence()) fail(key, "expected a list ('- ...' items)");
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string p = keyPath(key) + "[" + std::to_string(i) + "]";
-    if (!v[i].IsMap()) {
+    const infra::YamlNode item = v.item(i);
+    if (!item.isMap()) {
       std::ostringstream os;
-      os << source_ << ":" << (v[i].Mark().line + 1) << ": " << p << ": expected a mapping of keys";
+      os << source_ << ":" << item.line() << ": " << p << ": expected a mapping of keys";
       throw ConfigError(os.str());
     }
-    out.emplace_back(v[i], p, source_, lineOf(key));
+    out.emplace_back(item, p, source_, lineOf(key));
   }
   return out;
 }
 
 void YamlReader::finish() const {
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    const infra::YamlNode key = node_.key(i);
+    const std::string k = key.isScalar() ? key.text() : std::string("?");
     if (asked_.count(k)) continue;
     std::string known;
     for (const auto& a : asked_) known += (known.empty() ? "" : ", ") + a;

@@ -5,10 +5,8 @@
 // and finish() rejects keys nobody asked for (typos), listing the known ones.
 // Errors are thrown as ConfigError and caught by the loader
 // (world_config.cpp), whose API returns Result; nothing else sees them.
-// Internal to pecman::world (includes yaml-cpp).
+// Internal to pecman::world.
 #pragma once
-
-#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <optional>
@@ -16,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "shared/infra/yaml_node.hpp"
 
 namespace pecman::world {
 
@@ -28,7 +28,7 @@ class YamlReader {
  public:
   /// `node` must be a mapping (else ConfigError naming `path`). `path` is the
   /// key path of this mapping ("" for the document root, "robots[1]").
-  YamlReader(const YAML::Node& node, std::string path, std::string source, int fallback_line = 0);
+  YamlReader(const infra::YamlNode& node, std::string path, std::string source, int fallback_line = 0);
 
   bool has(const std::string& key);
   /// A finite number in [min, max].
@@ -58,11 +58,11 @@ class YamlReader {
   const std::string& path() const { return path_; }
 
  private:
-  YAML::Node get(const std::string& key);
-  std::string scalar(const std::string& key, const YAML::Node& v, const char* expected) const;
+  infra::YamlNode get(const std::string& key);
+  std::string scalar(const std::string& key, const infra::YamlNode& v, const char* expected) const;
   int lineOf(const std::string& key) const;
 
-  YAML::Node node_;
+  infra::YamlNode node_;
   std::string path_;
   std::string source_;
   int line_ = 0;

@@ -18,14 +18,14 @@ std::string errorOf(const std::string& text) {
 TEST(YamlDocument, ParsesAndKeepsLines) {
   auto r = parseYaml("a: 1\nb:\n  c: [1, 2]\n", "t.yaml");
   ASSERT_TRUE(r.ok()) << r.error().message;
-  const YAML::Node& doc = *r;
-  EXPECT_EQ(doc["b"]["c"][1].as<int>(), 2);
-  EXPECT_EQ(yamlLine(doc["b"]["c"]), 3);
-  EXPECT_TRUE(parseYaml("", "t.yaml")->IsNull());
+  const YamlNode doc = r->root();
+  EXPECT_EQ(doc.find("b").find("c").item(1).text(), "2");
+  EXPECT_EQ(doc.find("b").find("c").line(), 3);
+  EXPECT_TRUE(parseYaml("", "t.yaml")->root().isNull());
 }
 
 TEST(YamlDocument, DuplicateTopLevelSectionNamesBothLines) {
-  // yaml-cpp keeps the first `limiter` and drops the second: refused.
+  // A parser keeping the first `limiter` would drop the second: refused.
   EXPECT_EQ(errorOf("limiter: {max_v: 1.0}\nrobot: {}\nlimiter: {max_v: 0.3}\n"),
             "t.yaml:3: key 'limiter' given twice (first on line 1)");
 }
@@ -67,8 +67,12 @@ TEST(YamlDocument, AliasExpansionIsBounded) {
 }
 
 TEST(YamlDocument, ControlBytesInMessagesAreEscaped) {
-  EXPECT_EQ(errorOf("\x1b[31m: 1\n\x1b[31m: 2\n"),
+  // Raw control bytes are a libyaml syntax error; "\e" in a double-quoted
+  // scalar is an ESC byte in the key.
+  EXPECT_EQ(errorOf("\"\\e[31m\": 1\n\"\\e[31m\": 2\n"),
             "t.yaml:2: key '\\x1b[31m' given twice (first on line 1)");
+  EXPECT_EQ(errorOf("\x1b[31m: 1\n"),
+            "t.yaml:1: YAML syntax: control characters are not allowed (0x1B)");
 }
 
 TEST(YamlDocument, Utf8BomIsAccepted) {
@@ -77,7 +81,7 @@ TEST(YamlDocument, Utf8BomIsAccepted) {
       "a: 1\n",
       "t.yaml");
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ((*r)["a"].as<int>(), 1);
+  EXPECT_EQ(r->root().find("a").text(), "1");
 }
 
 TEST(YamlDocument, LoadYamlFileRefusesDevices) {

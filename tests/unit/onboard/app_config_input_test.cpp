@@ -15,7 +15,7 @@ std::string errorOf(const std::string& yaml) {
   return c ? std::string("<accepted>") : c.error().message;
 }
 
-// yaml-cpp keeps the first of two equal keys: an appended section that
+// A parser keeping the first of two equal keys (yaml-cpp did): an appended section that
 // lowers the speed limit was silently ignored (still 1 m/s).
 TEST(AppConfigInput, DuplicateSectionIsRefusedNamingBothLines) {
   EXPECT_EQ(errorOf("limiter: {max_v: 1.0}\nrobot: {name: r1}\nlimiter: {max_v: 0.3}\n"),
