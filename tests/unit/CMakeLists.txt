@@ -1,4 +1,4 @@
-foreach(sub infra core planner can perception onboard coord mapping sim fleet msg world support)
+foreach(sub infra core planner can perception onboard coord mapping sim fleet msg world demo support)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
