@@ -95,9 +95,10 @@ class Builder {
     n.kind = kind;
     n.line = static_cast<int>(ev.start_mark.line) + 1;
     n.column = static_cast<int>(ev.start_mark.column) + 1;
+    const int line = n.line;
     store_->nodes.push_back(std::move(n));
     ++expanded_;
-    if (expanded_ > max_nodes_) refuseNodes(n.line);
+    if (expanded_ > max_nodes_) refuseNodes(line);
     return static_cast<std::uint32_t>(store_->nodes.size() - 1);
   }
 
