@@ -5,7 +5,7 @@
 PECMAN_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libopencv-dev libyaml-cpp-dev nlohmann-json3-dev
+  libopencv-dev libyaml-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools libconcurrentqueue-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-matplotlib

@@ -1,3 +1,3 @@
 # Map ingest (central/mapping): OpenCV (+ contrib for ximgproc thinning),
-# yaml-cpp for map_server YAML, Google Benchmark for pecman-bench-mapping.
-PECMAN_PACKAGES+=(libopencv-dev libopencv-contrib-dev libyaml-cpp-dev libbenchmark-dev)
+# libyaml for map_server YAML, Google Benchmark for pecman-bench-mapping.
+PECMAN_PACKAGES+=(libopencv-dev libopencv-contrib-dev libyaml-dev libbenchmark-dev)

@@ -1,6 +1,6 @@
-# pecman-onboard (onboard/app): yaml-cpp for the config loader, Cyclone DDS,
+# pecman-onboard (onboard/app): libyaml for the config loader, Cyclone DDS,
 # Google Benchmark for pecman-bench-onboard, can-utils for the HIL
-# scenarios' candump/canplayer on a native vcan host. The arm64 yaml-cpp
+# scenarios' candump/canplayer on a native vcan host. The arm64 libyaml
 # and Cyclone DDS for the cross build are in cross.sh
 # (PECMAN_CROSS_PACKAGES / PECMAN_CROSS_EXTRACT).
-PECMAN_PACKAGES+=(libyaml-cpp-dev cyclonedds-dev cyclonedds-tools libbenchmark-dev can-utils)
+PECMAN_PACKAGES+=(libyaml-dev cyclonedds-dev cyclonedds-tools libbenchmark-dev can-utils)
