@@ -11,7 +11,8 @@
 # process of the run (ps), and at the end reports per process the RSS after
 # the warm-up, at the end and the growth, plus the launcher's verdict, the
 # faults that did not recover, legs driven, e-stops. Outputs in DIR
-# (default out/soak): rss.csv, report.txt, and the demo's own outputs.
+# (default out/soak): rss.csv, report.txt (tools/soak_report.py), rss.png, and
+# the demo's own outputs.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -70,33 +71,9 @@ while kill -0 "$demo" 2>/dev/null; do
 done
 wait "$demo"; status=$?
 
-python3 - "$out" "$status" "$warmup" <<'PY' | tee "$out/report.txt"
-import csv, json, sys
-out, status, warmup = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
-rows = list(csv.DictReader(open(out + "/rss.csv")))
-by = {}
-for r in rows:
-    by.setdefault((r["name"], r["pid"]), []).append((float(r["t_s"]), int(r["rss_kb"])))
-print("process (pid)                     samples  span_s  rss_after_warmup_kB  rss_end_kB  growth_kB  kB/min")
-for (name, pid), s in sorted(by.items()):
-    w = [x for x in s if x[0] >= warmup] or s
-    span = w[-1][0] - w[0][0]
-    growth = w[-1][1] - w[0][1]
-    rate = growth / (span / 60.0) if span > 0 else 0.0
-    print(f"{name + ' (' + pid + ')':33s} {len(s):7d} {span:7.0f} {w[0][1]:20d} {w[-1][1]:11d} {growth:10d} {rate:7.1f}")
-try:
-    m = json.load(open(out + "/demo/metrics.json"))
-except Exception as e:
-    print("no metrics.json:", e); sys.exit(1)
-bad = [f for f in m.get("faults", []) if not f.get("pass")]
-print(f"launcher exit status {status}; end: {m['end_reason']}; success {m['success']}")
-print(f"legs driven per robot: {m.get('patrol_legs')}; e-stops {m['estops']} {json.dumps(m['estops_by_reason'])}; "
-      f"operator resets {m['resets_requested']}; wall collisions {m['wall_collisions']}")
-gap = lambda g: "none" if g is None else f"{g:.3f} m"
-print(f"robot-robot contacts {m.get('robot_contacts')} (smallest gap {gap(m.get('min_robot_gap_m'))}); "
-      f"robot-pedestrian contacts {m.get('pedestrian_contacts')} (smallest gap {gap(m.get('min_pedestrian_gap_m'))})")
-print(f"faults: {len(m.get('faults', []))} injected, {len(bad)} without recovery" + ("".join("\n  " + json.dumps(f) for f in bad)))
-unclean = [p["name"] for p in m["processes"] if not p["clean_exit"]]
-print("processes that did not exit cleanly at the end:", unclean or "none")
-sys.exit(0 if status == 0 and not bad and not unclean else 1)
-PY
+# The report (tools/soak_report.py): RSS per process life, verdict, e-stops,
+# contacts, every fault and the recovery times; rss.png if matplotlib is there.
+plot=()
+python3 -c 'import matplotlib' 2>/dev/null && plot=(--plot "$out/rss.png")
+python3 "$ROOT/tools/soak_report.py" "$out" --status "$status" --warmup "$warmup" "${plot[@]}" | tee "$out/report.txt"
+exit "${PIPESTATUS[0]}"

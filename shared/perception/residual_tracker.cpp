@@ -62,7 +62,7 @@ void ResidualTracker::collectPoints(const core::LaserScan& scan, const core::Pos
   npts_ = 0;
   const double d = p_.residual_distance;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r = scan.ranges[i];
+    const double r = static_cast<double>(scan.ranges[i]);
     if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max || r <= 0.0) continue;
     if (npts_ == pts_.size()) {
       ++stats_.dropped_points;
