@@ -43,17 +43,25 @@ TEST(Flee, WithTheLeftSideWalledItFleesRight) {
   EXPECT_LT(w.out[a].target.y(), 0.2 - 0.5) << "right";
 }
 
+// The King's path between walls at y = +-half_width, an agent at `at`
+// heading back past the King; one step. Returns the agent's flee vector
+// (target - position); fails the test unless it flees.
+Vec2 fleeInHall(World& w, Coordinator& c, double half_width, Vec2 at, int& agent) {
+  w.wall(Vec2(-5, half_width), Vec2(15, half_width));
+  w.wall(Vec2(-5, -half_width), Vec2(15, -half_width));
+  agent = w.add(at, Vec2(-10, at.y()));
+  auto r = w.step(c);
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(w.out[agent].mode, CoordMode::kFlee);
+  return w.out[agent].target - w.agents[agent].pos;
+}
+
 TEST(Flee, InACorridorItRetreatsAlongTheKingsPath) {
   World w;
   addKing(w);
-  w.wall(Vec2(-5, 1.0), Vec2(15, 1.0));
-  w.wall(Vec2(-5, -1.0), Vec2(15, -1.0));
-  const int a = w.add(Vec2(3.0, 0.0), Vec2(-4, 0.0));
   Coordinator c = makeCoordinator();
-  auto r = w.step(c);
-  ASSERT_TRUE(r.ok());
-  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
-  const Vec2 d = w.out[a].target - w.agents[a].pos;
+  int a = -1;
+  const Vec2 d = fleeInHall(w, c, 1.0, Vec2(3.0, 0.0), a);
   EXPECT_GT(d.x(), 0.9 * c.params().flee_step) << "away from the King, down the corridor";
   EXPECT_LT(std::abs(d.y()), 0.4);
 }
@@ -69,14 +77,9 @@ TEST(Flee, InACorridorItRetreatsAlongTheKingsPath) {
 TEST(Flee, WhenNoSideLeavesTheTubeItRetreatsAlongThePathInsteadOfSwinging) {
   World w;
   const int k = addKing(w);
-  w.wall(Vec2(-5, 1.75), Vec2(15, 1.75));
-  w.wall(Vec2(-5, -1.75), Vec2(15, -1.75));
-  const int a = w.add(Vec2(3.0, 0.2), Vec2(-10, 0.2));
   Coordinator c = makeCoordinator();
-  auto r = w.step(c);
-  ASSERT_TRUE(r.ok());
-  ASSERT_EQ(w.out[a].mode, CoordMode::kFlee);
-  const Vec2 d = w.out[a].target - w.agents[a].pos;
+  int a = -1;
+  const Vec2 d = fleeInHall(w, c, 1.75, Vec2(3.0, 0.2), a);
   EXPECT_GT(d.x(), 0.9 * c.params().flee_step) << "away from the King along its path, not sideways: " << d.x() << ", " << d.y();
   // Walked: it never turns back across the path, and the King is never touched.
   double min_y = w.agents[a].pos.y(), max_y = min_y;

@@ -23,6 +23,19 @@ EStopSupervisor armed(const SupervisorParams& p = {}) {
   return s;
 }
 
+// An armed supervisor stepped with every source fresh but one, whose last
+// message came at `source_t`.
+struct OneLateSource {
+  explicit OneLateSource(double SupervisorInputs::*source) : s(armed()), stamp(source) {}
+  EStopState at(double t, double source_t) {
+    SupervisorInputs in = healthy(t);
+    in.*stamp = source_t;
+    return s.step(t, in);
+  }
+  EStopSupervisor s;
+  double SupervisorInputs::*stamp;
+};
+
 TEST(EStopSupervisor, WaitsForInputsWithoutLatching) {
   EStopSupervisor s{SupervisorParams{}};
   SupervisorInputs in;  // nothing received yet
@@ -110,15 +123,10 @@ TEST(EStopSupervisor, StalePlanStopsAndResumesWithoutLatching) {
 // motor_timeout a stop that ends when heartbeats return (a controller
 // process delayed by a loaded host), older than motor_grace the latch.
 TEST(EStopSupervisor, MotorHeartbeatIsGraded) {
-  const SupervisorParams p;
-  ASSERT_DOUBLE_EQ(p.motor_timeout, 0.35);
-  ASSERT_DOUBLE_EQ(p.motor_grace, 1.0);
-  EStopSupervisor s = armed(p);
-  const auto at = [&](double t, double motor_t) {
-    SupervisorInputs in = healthy(t);
-    in.motor_t = motor_t;
-    return s.step(t, in);
-  };
+  ASSERT_DOUBLE_EQ(SupervisorParams{}.motor_timeout, 0.35);
+  ASSERT_DOUBLE_EQ(SupervisorParams{}.motor_grace, 1.0);
+  OneLateSource src(&SupervisorInputs::motor_t);
+  const auto at = [&](double t, double motor_t) { return src.at(t, motor_t); };
   EXPECT_EQ(at(1.34, 1.0).stopping, 0u);
   EStopState st = at(1.36, 1.0);
   EXPECT_FALSE(st.active);
@@ -168,12 +176,8 @@ TEST(EStopSupervisor, CentralHeartbeatIsGraded) {
   ASSERT_DOUBLE_EQ(p.central_timeout, 0.15);
   ASSERT_DOUBLE_EQ(p.central_stop_ramp, 0.05);
   ASSERT_DOUBLE_EQ(p.central_grace, 1.0);
-  EStopSupervisor s = armed(p);
-  const auto at = [&](double t) {
-    SupervisorInputs in = healthy(t);
-    in.central_t = 0.0;
-    return s.step(t, in);
-  };
+  OneLateSource src(&SupervisorInputs::central_t);
+  const auto at = [&](double t) { return src.at(t, 0.0); };
   EStopState st = at(0.099);
   EXPECT_FALSE(st.active);
   EXPECT_EQ(st.stopping, 0u);
