@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "shared/infra/yaml_document.hpp"
+#include "shared/infra/yaml_scalar.hpp"
 #include "tools/demo/demo_yaml.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/world/world_builder.hpp"
@@ -28,6 +29,18 @@ std::string num(double v) {
   return b;
 }
 
+// The clearance pecman-central will plan with: --clearance, else the
+// shipped config/central.yaml's planning.planner.clearance (0 if absent:
+// the world builder then keeps the robot radius).
+double centralClearance(const DemoOptions& o) {
+  if (o.clearance) return *o.clearance;
+  auto d = infra::loadYamlFile(o.repo_dir + "/config/central.yaml");
+  if (!d) return 0.0;
+  const infra::YamlNode c = d->root().find("planning").find("planner").find("clearance");
+  const auto v = c.isScalar() ? infra::yamlNumber(c.text()) : std::nullopt;
+  return v && std::isfinite(*v) && *v > 0.0 ? *v : 0.0;
+}
+
 std::string pose(const core::Pose2& p) { return "{x: " + num(p.x) + ", y: " + num(p.y) + ", yaw: " + num(p.yaw) + "}"; }
 
 /// world.yaml without per-robot starts/goals (`resolved` = nullptr) or with them.
@@ -37,6 +50,9 @@ std::string worldText(const DemoOptions& o, const std::vector<DemoRobot>* resolv
   y << "world:\n";
   if (!o.walls_file.empty()) {
     y << "  walls: \"" << std::filesystem::absolute(o.walls_file).string() << "\"\n";
+    // Automatic starts and goals central accepts as goals (the patrol sends
+    // robots back to their starts; central refuses goals nearer a wall).
+    y << "  start_clearance: " << num(centralClearance(o)) << "\n";
   } else {
     y << "  scenario: " << o.scenario << "\n";
   }

@@ -39,7 +39,8 @@ core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls,
     s.walls = std::move(walls);
     return s;
   }
-  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, r, std::nullopt, solid);
+  const double keep = std::max(r, c.world.start_clearance);
+  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, keep, std::nullopt, solid);
   if (!s) return core::makeError(c.source + ": automatic robot starts on " + name + ": " + s.error().message);
   return s;
 }

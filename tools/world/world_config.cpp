@@ -81,6 +81,7 @@ void readWorld(YamlReader r, WorldSource& w, const std::string& base_dir) {
   w.map_yaml = resolvePath(r.text("map", ""), base_dir);
   w.unknown_is_wall = r.boolean("unknown_is_wall", w.unknown_is_wall);
   w.goal_tolerance = r.number("goal_tolerance", w.goal_tolerance, 0.0, 100.0);
+  w.start_clearance = r.number("start_clearance", w.start_clearance, 0.0, 10.0);
   const int sources = !w.scenario.empty() + !w.walls_file.empty() + !w.map_yaml.empty();
   if (sources != 1) r.fail("scenario", "give exactly one of world.scenario, world.walls, world.map");
   r.finish();

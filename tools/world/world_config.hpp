@@ -35,6 +35,11 @@ struct WorldSource {
   std::string map_yaml;          ///< ROS map_server YAML (converted by pecman::mapping)
   bool unknown_is_wall = false;  ///< map_yaml: unknown cells are walls
   double goal_tolerance = 0.5;   ///< [m] "reached its goal" in the summary
+  /// [m] automatic starts and goals (walls file, map) keep at least this
+  /// from every wall; 0 = the largest robot radius. A patrol sends robots
+  /// back to their starts, so the central planner's clearance belongs here:
+  /// pecman-central refuses goals closer to a wall than that.
+  double start_clearance = 0.0;
 };
 
 struct TimeParams {

@@ -42,6 +42,31 @@ TEST(WorldBuilder, WallsFileWithExplicitStarts) {
   EXPECT_DOUBLE_EQ(w->goals[1]->y(), 8.0);
 }
 
+// Automatic starts and goals keep world.start_clearance from every wall
+// (pecman-demo sets the central planner's clearance: a patrol sends robots
+// back to their starts, and central refused starts 0.55 m from a wall as
+// goals, so an 8-robot soak stood still after the first leg).
+TEST(WorldBuilder, AutomaticStartsAndGoalsKeepTheStartClearance) {
+  for (const double keep : {0.0, 0.9}) {
+    SCOPED_TRACE(keep);
+    WorldConfig c = boxConfig();
+    for (RobotParams& r : c.robots) {
+      r.start.reset();
+      r.goal.reset();
+    }
+    c.world.start_clearance = keep;
+    const auto w = buildWorld(c);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    double nearest = 1e9;
+    for (std::size_t i = 0; i < w->starts.size(); ++i) {
+      nearest = std::min(nearest, w->walls.nearestWallDistance(w->starts[i].position(), 10.0));
+      ASSERT_TRUE(w->goals[i].has_value());
+      nearest = std::min(nearest, w->walls.nearestWallDistance(*w->goals[i], 10.0));
+    }
+    EXPECT_GE(nearest, std::max(keep, c.robots[0].radius));
+  }
+}
+
 TEST(WorldBuilder, ScenarioGivesCrossModeStartsFacingTheGoals) {
   WorldConfig c;
   c.source = "test.yaml";
