@@ -30,7 +30,7 @@ also DIR/final.png and DIR/run.mp4). Scenarios: building, office, warehouse,
 hospital, airport, campus, university (cross mode: agents start at corners
 and go to the opposite corners). --map loads a ROS map_server map (YAML + PGM/PNG),
 --walls the walls text format; start/goal pairs are picked automatically in
-free space unless given (one --start/--goal point per agent: their number is
+free space (every start and goal 2 robot radii + 0.5 m from every other) unless given (one --start/--goal point per agent: their number is
 the agent count, --agents must agree; no two closer than two robot radii).
 --king off disables Phase 4 (Global King corridor coordination, on by default as in the paper's trials). --no-timing writes the clock-measured values as 0 so
 that the summary is bit-identical for the same inputs.

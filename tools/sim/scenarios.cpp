@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "tools/sim/layout.hpp"
 #include "tools/sim/scenario.hpp"
@@ -189,16 +190,40 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
     if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) cells.push_back(i);
   }
   if (cells.size() < 2) return core::makeError("the map has no free space for a robot of radius " + std::to_string(robot_radius) + " m");
+  // Every start and goal keeps `apart` from every other one: robots standing
+  // at their ends must not overlap (a patrol sends them back to their
+  // starts). Before, goals were the farthest of 400 samples and clustered
+  // in the far corners: three of 8 goals within 0.5 m of each other, so at
+  // most one of those robots could ever arrive.
+  const double apart = 2.0 * robot_radius + 0.5;
+  std::vector<Vec2> taken;
+  const auto clear = [&](const Vec2& p) {
+    return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
+  };
   core::Rng rng(seed ^ 0xA11CE);
   for (int i = 0; i < agents; ++i) {
-    const Vec2 a = g.centre(cells[rng.below(cells.size())]);
-    Vec2 best = a;
-    for (int k = 0; k < 400; ++k) {
-      const Vec2 b = g.centre(cells[rng.below(cells.size())]);
-      if (core::dist(a, b) > core::dist(a, best)) best = b;
+    bool placed = false;
+    for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
+      const Vec2 a = g.centre(cells[rng.below(cells.size())]);
+      if (!clear(a)) continue;
+      std::optional<Vec2> best;
+      for (int k = 0; k < 400; ++k) {
+        const Vec2 b = g.centre(cells[rng.below(cells.size())]);
+        if (!clear(b) || core::dist(a, b) < apart) continue;
+        if (!best || core::dist(a, b) > core::dist(a, *best)) best = b;
+      }
+      if (!best) continue;
+      s.starts.push_back(a);
+      s.goals.push_back(*best);
+      taken.push_back(a);
+      taken.push_back(*best);
+      placed = true;
     }
-    s.starts.push_back(a);
-    s.goals.push_back(best);
+    if (!placed) {
+      return core::makeError("the map's free space does not hold " + std::to_string(agents) +
+                             " start/goal pairs " + std::to_string(apart) + " m apart (placed " +
+                             std::to_string(i) + ")");
+    }
   }
   return s;
 }

@@ -48,6 +48,33 @@ std::vector<double> flatten(const Scenario& s) {
   return v;
 }
 
+// Automatic starts and goals on a walls file keep 2 radii + 0.5 m from each
+// other, every start and every goal (an 8-robot soak on the Building floor
+// plan had three goals within 0.5 m of each other in one corner: the
+// robots blocked each other there for good), and a map too small for them
+// is an error, not overlapping robots.
+TEST(ScenarioOnWalls, AutomaticStartsAndGoalsAreApart) {
+  auto walls = generateScenario("building", 1, 2);
+  ASSERT_TRUE(walls) << walls.error().message;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    auto s = scenarioOnWalls("building", walls->walls, 8, seed, {}, {}, 0.5);
+    ASSERT_TRUE(s) << s.error().message;
+    std::vector<core::Vec2> ends = s->starts;
+    ends.insert(ends.end(), s->goals.begin(), s->goals.end());
+    ASSERT_EQ(ends.size(), 16u);
+    double closest = 1e9;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      for (std::size_t j = i + 1; j < ends.size(); ++j) closest = std::min(closest, core::dist(ends[i], ends[j]));
+    }
+    EXPECT_GE(closest, 1.5) << "seed " << seed;
+  }
+  core::WallMap tiny(core::Box{core::Vec2(0, 0), core::Vec2(4, 4)});
+  auto crowded = scenarioOnWalls("tiny", tiny, 8, 1, {}, {}, 0.5);
+  ASSERT_FALSE(crowded);
+  EXPECT_NE(crowded.error().message.find("does not hold 8 start/goal pairs"), std::string::npos)
+      << crowded.error().message;
+}
+
 TEST(ScenarioTest, SameSeedSameWorldOtherSeedOtherWorld) {
   auto a = generateScenario("office", 7, 4);
   auto b = generateScenario("office", 7, 4);
