@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace pecman::onboard {
 namespace {
@@ -166,19 +167,25 @@ std::uint32_t EStopSupervisor::reset(double t, const SupervisorInputs& in) {
   return 0;
 }
 
+std::pair<double, double> EStopSupervisor::sourceAge(std::uint32_t reason, double t, const SupervisorInputs& in,
+                                                     bool latch) const {
+  switch (reason) {
+    case kReasonPlanStale: return {t - in.plan_t, p_.plan_timeout};
+    case kReasonCentralLost:
+      return {t - in.central_t, latch ? p_.central_grace : p_.central_timeout - p_.central_stop_ramp};
+    case kReasonPoseStale: return {t - in.pose_t, p_.pose_timeout};
+    case kReasonMotorLost: return {t - in.motor_t, latch ? p_.motor_grace : p_.motor_timeout};
+    default: return {-1.0, -1.0};
+  }
+}
+
 void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
   char* buf = state_.text.data();
   const std::size_t n = state_.text.size();
   if (!state_.active && state_.stopping != 0) {
     const std::uint32_t s = state_.stopping;
     const std::uint32_t first = lowestBit(s);
-    double age = -1.0, limit = -1.0;
-    switch (first) {
-      case kReasonPlanStale: age = t - in.plan_t; limit = p_.plan_timeout; break;
-      case kReasonCentralLost: age = t - in.central_t; limit = p_.central_timeout - p_.central_stop_ramp; break;
-      case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_timeout; break;
-      default: break;
-    }
+    const auto [age, limit] = sourceAge(first, t, in, /*latch=*/false);
     if (limit >= 0.0 && std::isfinite(age)) {
       std::snprintf(buf, n, "stopping (resumes by itself): %s (%.3f s > %.3f s); stops 0x%03x",
                     stopName(first), age, limit, s);
@@ -197,13 +204,7 @@ void EStopSupervisor::writeText(double t, const SupervisorInputs& in) {
     return;
   }
   // Age of the first reason's source, where it has one.
-  double age = -1.0, limit = -1.0;
-  switch (state_.first_reason) {
-    case kReasonCentralLost: age = t - in.central_t; limit = p_.central_grace; break;
-    case kReasonPoseStale: age = t - in.pose_t; limit = p_.pose_timeout; break;
-    case kReasonMotorLost: age = t - in.motor_t; limit = p_.motor_grace; break;
-    default: break;
-  }
+  const auto [age, limit] = sourceAge(state_.first_reason, t, in, /*latch=*/true);
   if (limit > 0.0 && std::isfinite(age)) {
     std::snprintf(buf, n, "e-stop at t=%.3f: %s (%.3f s > %.3f s); reasons 0x%03x", state_.since,
                   reasonName(state_.first_reason), age, limit, state_.reasons);

@@ -43,6 +43,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "shared/core/result.hpp"
 
@@ -137,6 +138,10 @@ class EStopSupervisor {
 
  private:
   void writeText(double t, const SupervisorInputs& in);
+  /// Age of a timed source at t and the limit it crossed: the stop limit, or
+  /// the latch limit (`latch`); {-1, -1} for a source without a timestamp.
+  std::pair<double, double> sourceAge(std::uint32_t reason, double t, const SupervisorInputs& in,
+                                      bool latch) const;
   SupervisorParams p_;
   EStopState state_;
   bool armed_ = false;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <utility>
 
 #include "onboard/app/probe/probe_core.hpp"
@@ -24,18 +25,20 @@ struct Trip {
   double hold = 0.0;       // keep the source away until deadline_ref + hold (latching point)
 };
 
-// Trigger, check zero frames by the deadline, latched after recovery, reset.
-void tripLatchReset(Probe& p, const Trip& tr) {
+// Trigger; zero-velocity frames by the source's deadline (+ slack) and
+// estop_state naming the reason. The index of the first zero frame, or
+// nothing (a failure is recorded, the source restored).
+std::optional<std::size_t> expectStop(Probe& p, const Trip& tr) {
   const std::size_t m = p.mark();
   const double t_trig = p.now();
   tr.trigger();
   const double period = 1.0 / p.cfg.control.rate_hz;
   const auto due = [&] { return tr.deadline_ref() + tr.timeout; };
-  const bool got = p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); },
-                              std::max(0.0, due() - p.now()) + p.opt.slack + 2.0 * period + 1.0);
-  if (!got) {
+  if (!p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); },
+                  std::max(0.0, due() - p.now()) + p.opt.slack + 2.0 * period + 1.0)) {
+    tr.restore();
     p.fail(std::string(tr.name) + ": no zero-velocity frame after the trigger");
-    return;
+    return std::nullopt;
   }
   const std::size_t z = p.firstZeroSince(m);
   const double lat = p.commands[z].t - due();
@@ -47,12 +50,19 @@ void tripLatchReset(Probe& p, const Trip& tr) {
     p.fail(std::string(tr.name) + fmt(": estop_state does not report reason bit 0x%03x", tr.reason) +
            " (got '" + p.estop.text + "')");
   }
+  return z;
+}
+
+// The stop, latched after recovery, then reset.
+void tripLatchReset(Probe& p, const Trip& tr) {
+  const std::optional<std::size_t> z = expectStop(p, tr);
+  if (!z) return;
   if (tr.hold > 0.0) {  // a graded source: latched only once hold has passed
     p.runFor(std::max(0.0, tr.deadline_ref() + tr.hold - p.now()) + p.opt.slack);
   }
   tr.restore();
   p.runFor(1.0);  // the source is healthy again: the e-stop must stay latched
-  if (const std::size_t n = p.nonZeroSince(z + 1); n > 0) {
+  if (const std::size_t n = p.nonZeroSince(*z + 1); n > 0) {
     p.fail(std::string(tr.name) + fmt(": not latched: %.0f non-zero velocity frames after the e-stop", static_cast<double>(n)));
   }
   if (!(p.estop.active && (p.estop.reasons & tr.reason))) {
@@ -67,27 +77,11 @@ void tripLatchReset(Probe& p, const Trip& tr) {
   p.metric(std::string(tr.name) + "_reset_to_drive_s", p.now() - t_reset);
 }
 
-// A graded source that only stops: trigger, zero frames by the deadline,
-// estop_state reports the stop ("resumes by itself"), never a latch while
+// A graded source that only stops: the stop as above, never a latch while
 // the source stays away until deadline_ref + hold, and the robot drives
 // again by itself once it is restored (no reset sent).
 void haltResume(Probe& p, const Trip& tr) {
-  const std::size_t m = p.mark();
-  tr.trigger();
-  const double period = 1.0 / p.cfg.control.rate_hz;
-  const double due = tr.deadline_ref() + tr.timeout;
-  if (!p.runUntil([&] { return p.firstZeroSince(m) < p.commands.size(); },
-                  std::max(0.0, due - p.now()) + p.opt.slack + 2.0 * period + 1.0)) {
-    tr.restore();
-    return p.fail(std::string(tr.name) + ": no zero-velocity frame after the trigger");
-  }
-  const double lat = p.commands[p.firstZeroSince(m)].t - due;
-  p.metric(std::string(tr.name) + "_latency_s", lat);
-  p.note(std::string(tr.name) + fmt(": zero-velocity frame %.3f ms after the deadline", lat * 1e3));
-  if (lat > p.opt.slack) p.fail(std::string(tr.name) + fmt(": zero velocity %.1f ms after its deadline (slack %.0f ms)", lat * 1e3, p.opt.slack * 1e3));
-  if (!p.runUntil([&] { return p.estop.valid && p.estop.active && (p.estop.reasons & tr.reason); }, 1.0 + p.opt.slack)) {
-    p.fail(std::string(tr.name) + fmt(": estop_state does not report reason bit 0x%03x", tr.reason) + " (got '" + p.estop.text + "')");
-  }
+  if (!expectStop(p, tr)) return;
   p.runFor(std::max(0.0, tr.deadline_ref() + tr.hold - p.now()));
   if (p.estop.text.rfind("e-stop at", 0) == 0) p.fail(std::string(tr.name) + ": latched: " + p.estop.text);
   tr.restore();
