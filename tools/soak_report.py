@@ -7,8 +7,11 @@ demo's metrics.json. Also usable on its own:
 Prints per process the RSS after the warm-up, at the end and the growth; the
 launcher's verdict; e-stops, resets, collisions and contacts; every fault and
 whether it recovered, with the recovery times per kind (central restarts:
-every robot driving again; onboard kills: that robot moving again) and how
-many within 10 s (issue 21 item 6); the onboard RSS at the ends of its lives
+every robot driving again, and every robot in control again: driving or held
+by its stop zone or the King layer with the new central's plan; onboard
+kills: that robot moving again) and how many within 10 s (issue 21 item 6),
+next to the same measure at fault-free moments of the run (world poses:
+how often a busy fleet has a robot waiting anyway); the onboard RSS at the ends of its lives
 against 16 MiB. --plot draws the RSS of every process life over time (needs
 python3-matplotlib). Exit status 1 if the launcher failed, a fault did not
 recover or a process did not exit cleanly."""
@@ -69,15 +72,67 @@ def plot(out, png):
 
 
 def recovery(faults):
-    kinds = {"restart-central": "fleet_resumed_after_s", "kill-onboard": "moving_again_after_s"}
-    for kind, key in kinds.items():
+    kinds = [("restart-central", "fleet_resumed_after_s", ""),
+             ("restart-central", "fleet_in_control_after_s", " in control (driving, or held by its stop zone or the King)"),
+             ("kill-onboard", "moving_again_after_s", "")]
+    for kind, key, what in kinds:
         fs = [f for f in faults if f.get("fault", "").startswith(kind)]
         if not fs:
             continue
-        times = [f[key] for f in fs if f.get("pass") and key in f]
+        times = [f[key] for f in fs if key in f and (f.get("pass") or what)]
+        if what and not times:
+            continue  # a run from before the in-control measure
         fast = [t for t in times if t <= RECOVERY_GOAL_S]
-        print(f"{kind}: {len(fs)}; recovered {len(times)}, within {RECOVERY_GOAL_S:.0f} s {len(fast)} "
+        print(f"{kind}{what}: {len(fs)}; recovered {len(times)}, within {RECOVERY_GOAL_S:.0f} s {len(fast)} "
               f"({100.0 * len(fast) / len(fs):.0f} %); times [s] " + ", ".join(f"{t:.1f}" for t in times))
+
+
+def baseline(poses_csv, faults, settle=1.5, moved=0.3, step=5.0, horizon=60.0):
+    """The restart criterion (every robot >= `moved` m from where it stood
+    `settle` s after a moment) applied to fault-free moments, every `step` s,
+    away from every fault (12 s before to 45 s after): how long a busy fleet
+    takes to have every robot drive anyway. None without poses."""
+    try:
+        rows = csv.DictReader(open(poses_csv))
+        pos = {}
+        for r in rows:
+            pos.setdefault(round(float(r["t"]) * 10), {})[r["robot"]] = (float(r["x"]), float(r["y"]))
+    except (OSError, KeyError, ValueError):
+        return None
+    if not pos:
+        return None
+    ticks = sorted(pos)
+    robots = set().union(*pos.values())
+    at = [float(f["fault"].rsplit("@", 1)[1]) for f in faults if "@" in f.get("fault", "")]
+    out = []
+    t = ticks[0] / 10.0 + 60.0
+    while t + horizon <= ticks[-1] / 10.0:
+        if not any(a - 12.0 <= t < a + 45.0 for a in at):
+            base = pos.get(round((t + settle) * 10))
+            if base and set(base) == robots:
+                done, gone = None, set()
+                for k in range(round((t + settle) * 10), round((t + horizon) * 10)):
+                    for r, p in pos.get(k, {}).items():
+                        if (p[0] - base[r][0]) ** 2 + (p[1] - base[r][1]) ** 2 >= moved * moved:
+                            gone.add(r)
+                    if gone == robots:
+                        done = k / 10.0 - t
+                        break
+                out.append(done)
+        t += step
+    return out
+
+
+def print_baseline(out, faults):
+    b = baseline(out + "/demo/world/poses.csv", faults)
+    if not b:
+        return
+    ok = sorted(x for x in b if x is not None)
+    fast = sum(1 for x in ok if x <= RECOVERY_GOAL_S)
+    med = f"{ok[len(ok) // 2]:.1f} s" if ok else "none"
+    print(f"fault-free baseline of the restart measure: {len(b)} moments; every robot driving within "
+          f"{RECOVERY_GOAL_S:.0f} s at {fast} ({100.0 * fast / len(b):.0f} %); median {med}; "
+          f"{len(b) - len(ok)} not within 60 s")
 
 
 def main():
@@ -111,6 +166,7 @@ def main():
           f"{m.get('pedestrian_contacts_driving', '?')} (smallest gap {gap(m.get('min_pedestrian_gap_m'))})")
     print(f"faults: {len(faults)} injected, {len(bad)} without recovery" + "".join("\n  " + json.dumps(f) for f in bad))
     recovery(faults)
+    print_baseline(a.out, faults)
     unclean = [p["name"] for p in m["processes"] if not p["clean_exit"]]
     print("processes that did not exit cleanly at the end:", unclean or "none")
     return 0 if a.status == 0 and not bad and not unclean else 1

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shared/core/fleet_types.hpp"
 #include "tools/demo/demo_render.hpp"
 #include "tools/demo/demo_run_impl.hpp"
 
@@ -18,6 +19,7 @@ namespace {
 constexpr double kEstopLimit = 0.150;  // [s] contract: central lost -> e-stop
 constexpr std::uint32_t kCentralLostBit = 0x002;
 constexpr std::uint32_t kMotorLostBit = 0x020;
+constexpr std::uint32_t kZoneBits = 0x018;  // obstacle or scan points in the stop zone
 constexpr double kRecoveryTimeout = 40.0;  // [s] restart faults: give up waiting after this
 }  // namespace
 
@@ -102,6 +104,14 @@ void Run::measureCentralKill(FaultState& f, const ObserverView& v, double age) {
   say("kill-central: every robot e-stopped: %s, worst kill -> EStop frame %.1f ms", all_ok ? "yes" : "NO", worst * 1e3);
 }
 
+bool Run::heldByTraffic(const RobotView& r, double since) const {
+  const bool plan_to_goal = r.plan_t > since && (r.plan_end - r.goal).norm() <= w_.goal_tolerance;
+  const bool zone_only = r.estop_active && !r.estop_latched && (r.estop_reasons & kZoneBits) != 0 &&
+                         (r.estop_reasons & ~kZoneBits) == 0;
+  const bool king_hold = !r.estop_active && r.coord_mode == static_cast<int>(core::CoordMode::kHold);
+  return plan_to_goal && (zone_only || king_hold);
+}
+
 void Run::measureFault(FaultState& f, const ObserverView& v) {
   const double age = monoNow() - f.t_mono;
   const std::size_t i = f.robot;
@@ -174,16 +184,26 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
         f.settled = true;
         for (std::size_t k = 0; k < v.robots.size(); ++k) f.pos_settled[k] = v.robots[k].pose.position();
       }
-      bool resumed = f.settled;
-      for (std::size_t k = 0; k < v.robots.size() && resumed; ++k) {
+      // Every robot driving again (or at its goal); and the weaker "in
+      // control": each robot drives again or stands for traffic, held by its
+      // stop zone or the King layer with the new central's plan to its
+      // current goal on board. Fault-free stretches of a busy fleet have such
+      // waits too (tools/soak_report.py gives that baseline).
+      bool resumed = f.settled, in_control = f.settled;
+      const double new_beat = f.t_real + f.result.value("heartbeat_after_s", 0.0);
+      for (std::size_t k = 0; k < v.robots.size() && in_control; ++k) {
         const RobotView& r = v.robots[k];
-        resumed = r.reached_t > 0 || (!r.estop_active && (r.pose.position() - f.pos_settled[k]).norm() >= 0.3);
+        const bool drives = r.reached_t > 0 || (!r.estop_active && (r.pose.position() - f.pos_settled[k]).norm() >= 0.3);
+        resumed = resumed && drives;
+        in_control = drives || heldByTraffic(r, new_beat);
       }
+      if (in_control && !f.result.contains("fleet_in_control_after_s")) f.result["fleet_in_control_after_s"] = age;
       if (resumed) {
         f.result["fleet_resumed_after_s"] = age;
         f.result["pass"] = true;
         f.finished = true;
-        say("%s: every robot driving again (or at its goal) after %.1f s", f.spec.text.c_str(), age);
+        say("%s: every robot driving again (or at its goal) after %.1f s (in control after %.1f s)",
+            f.spec.text.c_str(), age, f.result["fleet_in_control_after_s"].get<double>());
       }
       break;
     }

@@ -101,6 +101,10 @@ void Observer::Impl::onPlan(std::size_t i) {
       ++v.plans;
       if (pts.empty()) ++v.empty_plans;
       if (!pts.empty() && v.first_plan_t < 0) v.first_plan_t = t;
+      if (!pts.empty()) {
+        v.plan_t = t;
+        v.plan_end = pts.back();
+      }
       if (changed) ++v.plan_changes;
     }
     if (!changed) return;

@@ -46,6 +46,8 @@ struct RobotView {
   std::uint64_t plans = 0;        ///< plan samples received
   std::uint64_t plan_changes = 0; ///< of those, different from the previous one
   std::uint64_t empty_plans = 0;  ///< "no path: stop"
+  double plan_t = -1.0;           ///< receipt of the newest non-empty plan
+  core::Vec2 plan_end{0.0, 0.0};  ///< its last point ("map")
   bool estop_known = false;
   bool estop_active = true;
   bool estop_latched = false;     ///< text says "e-stop at" (not "waiting for inputs")

@@ -25,10 +25,19 @@ cat > "$dir/demo/metrics.json" <<'JSON'
  "robot_contacts": 0, "min_robot_gap_m": 0.08, "pedestrian_contacts": 5, "pedestrian_contacts_driving": 1,
  "min_pedestrian_gap_m": -0.2,
  "faults": [{"fault": "kill-onboard:robot1@60", "pass": true, "moving_again_after_s": 4.2},
-            {"fault": "restart-central@120", "pass": true, "fleet_resumed_after_s": 6.5},
-            {"fault": "restart-central@240", "pass": true, "fleet_resumed_after_s": 12.0}],
+            {"fault": "restart-central@120", "pass": true, "fleet_resumed_after_s": 6.5, "fleet_in_control_after_s": 3.0},
+            {"fault": "restart-central@240", "pass": true, "fleet_resumed_after_s": 12.0, "fleet_in_control_after_s": 8.0}],
  "processes": [{"name": "central", "clean_exit": true}]}
 JSON
+# World poses at 10 Hz for 400 s: robot1 always drives (1 m/s), robot2 too
+# but stands from 170 to 190 s. Fault-free moments every 5 s from 60 s (a
+# minute of horizon left) away from the faults (12 s before, 45 s after):
+# 105, 165..225, 285..340 = 26; those at 170..180 wait for robot2 (about
+# 20, 15 and 10.4 s), the others take 1.8 s (settle 1.5 s, then 0.3 m).
+mkdir -p "$dir/demo/world"
+awk 'BEGIN { print "t,robot,x,y,yaw,v,w,blocked";
+  for (k = 0; k <= 4000; k++) { t = k / 10; x2 = t < 170 ? t : (t < 190 ? 170 : t - 20);
+    printf "%.3f,robot1,%.3f,0,0,1,0,0\n%.3f,robot2,%.3f,5,0,1,0,0\n", t, t, t, x2 } }' > "$dir/demo/world/poses.csv"
 out=$("$script" "$dir" --warmup 60)
 echo "$out"
 expect() { grep -qF -- "$1" <<<"$out" || { echo "missing: $1" >&2; exit 1; }; }
@@ -37,6 +46,8 @@ expect "pecman-onboard peak RSS per life: 11500-17000 kB, 1 of 2 lives above 16 
 expect "e-stops 1 {\"motor controller heartbeat lost\": 1}; operator resets 1; wall collisions 0"
 expect "robot-pedestrian contacts 5, the robot driving towards the pedestrian in 1 (smallest gap -0.200 m)"
 expect "restart-central: 2; recovered 2, within 10 s 1 (50 %); times [s] 6.5, 12.0"
+expect "restart-central in control (driving, or held by its stop zone or the King): 2; recovered 2, within 10 s 2 (100 %); times [s] 3.0, 8.0"
+expect "fault-free baseline of the restart measure: 26 moments; every robot driving within 10 s at 23 (88 %); median 1.8 s; 0 not within 60 s"
 expect "kill-onboard: 1; recovered 1, within 10 s 1 (100 %); times [s] 4.2"
 # A fault that did not recover fails the report.
 sed -i 's/"pass": true, "fleet_resumed_after_s": 12.0/"pass": false, "timed_out_s": 40.0/' "$dir/demo/metrics.json"
