@@ -84,6 +84,7 @@ stop_zone:
   length: 0.25
   # width: 1.0            # default 2 * robot.radius
   time_headway: 0.5
+  predict_time: 0.6       # [s] tracked obstacles also count where their velocity takes them this soon
   min_points: 3
 
 perception:               # residual clustering (shared/perception) against the own map

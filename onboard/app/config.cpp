@@ -209,6 +209,7 @@ void readLimiterZone(YamlSection& root, OnboardConfig& c) {
   p.length = z.number("length", p.length, 0.0, 10.0, "m");
   p.width = z.number("width", 2.0 * c.robot_radius, 0.01, 10.0, "m");
   p.time_headway = z.number("time_headway", p.time_headway, 0.0, 10.0, "s");
+  p.predict_time = z.number("predict_time", p.predict_time, 0.0, 10.0, "s");
   p.min_points = static_cast<std::uint32_t>(z.integer("min_points", p.min_points, 1, 100000));
   z.finish();
 }

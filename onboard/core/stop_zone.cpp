@@ -11,7 +11,7 @@ core::Result<void> StopZoneParams::validate() const {
     const char* name;
     double v;
   } fields[] = {{"front", front}, {"length", length}, {"width", width},
-                {"time_headway", time_headway}};
+                {"time_headway", time_headway}, {"predict_time", predict_time}};
   for (const auto& f : fields) {
     if (!std::isfinite(f.v) || f.v < 0.0) {
       return core::makeError(std::string("stop_zone.") + f.name + " = " + std::to_string(f.v) +
@@ -48,13 +48,26 @@ ZoneOccupancy obstacleZoneOccupancy(std::span<const core::TrackedObstacle> obsta
   const core::Pose2 inv = robot.inverse();
   const core::Box zone{core::Vec2(p.front, -0.5 * p.width),
                        core::Vec2(stopZoneReach(p, v), 0.5 * p.width)};
+  const auto overlaps = [&zone](const core::Vec2& c, double radius) {
+    const core::Vec2 nearest(std::clamp(c.x(), zone.min.x(), zone.max.x()),
+                             std::clamp(c.y(), zone.min.y(), zone.max.y()));
+    return (c - nearest).norm() <= std::max(radius, 0.0);
+  };
+  // Predicted positions (base frame) at these fractions of predict_time:
+  // steps of at most ~0.2 s at 1.5 m/s keep a disc of 0.15 m from slipping
+  // between two samples across a zone corner.
+  constexpr double kSteps[] = {0.25, 0.5, 0.75, 1.0};
+  const bool predict = std::isfinite(v) && v > 0.0 && p.predict_time > 0.0;
   ZoneOccupancy z;
   for (const core::TrackedObstacle& o : obstacles) {
     if (!core::isFinite(o.pos) || !std::isfinite(o.radius)) continue;
     const core::Vec2 c = inv.apply(o.pos);
-    const core::Vec2 nearest(std::clamp(c.x(), zone.min.x(), zone.max.x()),
-                             std::clamp(c.y(), zone.min.y(), zone.max.y()));
-    if ((c - nearest).norm() <= std::max(o.radius, 0.0)) {
+    bool in = overlaps(c, o.radius);
+    if (!in && predict && core::isFinite(o.vel)) {
+      const core::Vec2 d = core::Pose2{0.0, 0.0, inv.yaw}.apply(o.vel) * p.predict_time;
+      for (double k : kSteps) in = in || overlaps(c + d * k, o.radius);
+    }
+    if (in) {
       z.occupied = true;
       if (c.x() < 0.0) z.behind = true;
     }

@@ -2,7 +2,11 @@
 //
 // Robot (base) frame: x forward, y left. The zone spans
 // x in [front, front + length + |v| * time_headway], |y| <= width / 2, so it
-// grows with the commanded speed. Both checks are pure and allocation-free;
+// grows with the commanded speed. While the robot drives forward, a tracked
+// obstacle also counts where its estimated velocity takes it within
+// `predict_time` (a pedestrian crossing ahead stops the robot before it is in
+// the rectangle, not once it is too close to stop short of it). Both checks
+// are pure and allocation-free;
 // the scan check is O(number of beams) and is meant to run once per scan
 // (10-20 Hz), the result being fed to the supervisor as a flag.
 #pragma once
@@ -22,6 +26,7 @@ struct StopZoneParams {
   double length = 0.25;         ///< [m] zone depth beyond the front at standstill
   double width = 0.50;          ///< [m] robot width plus margins
   double time_headway = 0.5;    ///< [s] extra depth per m/s of forward speed
+  double predict_time = 0.6;    ///< [s] tracked obstacles also checked this far ahead along their velocity
   std::uint32_t min_points = 3; ///< scan points needed to trigger (rejects single-beam noise)
   core::Result<void> validate() const;
 };
@@ -36,7 +41,8 @@ std::uint32_t scanPointsInStopZone(const core::LaserScan& scan, const core::Pose
                                    double v, const StopZoneParams& p);
 
 /// True if a tracked obstacle (map frame; its disc) overlaps the zone of a
-/// robot at `robot` (map frame) moving at v.
+/// robot at `robot` (map frame) moving at v, now or (v > 0) at its position
+/// predicted up to predict_time ahead.
 bool obstacleInStopZone(std::span<const core::TrackedObstacle> obstacles, const core::Pose2& robot,
                         double v, const StopZoneParams& p);
 

@@ -42,6 +42,7 @@ TEST(AppConfig, EmptyDocumentGivesContractDefaults) {
   EXPECT_DOUBLE_EQ(c.control.follower.desired_speed, 1.0);
   EXPECT_DOUBLE_EQ(c.control.stop_zone.front, 0.5);        // robot.radius
   EXPECT_DOUBLE_EQ(c.control.stop_zone.width, 1.0);        // 2 * robot.radius
+  EXPECT_DOUBLE_EQ(c.control.stop_zone.predict_time, 0.6);
   EXPECT_EQ(c.control.supervisor.enabled, static_cast<std::uint32_t>(kReasonAll));
   EXPECT_EQ(c.control.motor.profile, can::Profile::kNative);
 }

@@ -84,6 +84,31 @@ TEST(StopZone, OccupancyReportsObstacleCentresBehindTheBase) {
   EXPECT_TRUE(z.behind);
 }
 
+// A pedestrian about to cross ahead stops a driving robot before it is in
+// the rectangle; one walking away, or any while the robot stands, does not.
+TEST(StopZone, AnObstacleCrossingAheadCountsWhereItWillBe) {
+  StopZoneParams p;  // front 0.2, length 0.25, width 0.5, headway 0.5: at 1 m/s x in [0.2, 0.95]
+  const core::Pose2 robot{3.0, -1.0, M_PI / 2};  // facing +y
+  std::vector<core::TrackedObstacle> obs(1);
+  obs[0].radius = 0.3;
+  obs[0].pos = robot.apply(core::Vec2(0.7, 1.2));  // ahead-left, 0.65 m clear of the zone's side
+  obs[0].vel = core::Vec2(1.3, 0.0);               // map +x = base -y: walking across the robot's way
+  EXPECT_TRUE(obstacleInStopZone(obs, robot, 1.0, p));   // at 0.6 s it is at y = 0.42
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 0.0, p));  // standing: only where it is
+  p.predict_time = 0.0;
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 1.0, p));  // without the prediction (the old rule)
+  p.predict_time = 0.6;
+  obs[0].vel = core::Vec2(-1.3, 0.0);  // walking away from the robot's way
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 1.0, p));
+  obs[0].pos = robot.apply(core::Vec2(1.6, 0.0));  // ahead beyond the zone, walking the robot's way
+  obs[0].vel = core::Vec2(0.0, 1.0);
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 1.0, p));
+  obs[0].vel = core::Vec2(0.0, -1.0);  // coming towards it
+  EXPECT_TRUE(obstacleInStopZone(obs, robot, 1.0, p));
+  obs[0].vel = core::Vec2(std::nan(""), 0.0);  // no usable velocity: where it is
+  EXPECT_FALSE(obstacleInStopZone(obs, robot, 1.0, p));
+}
+
 TEST(StopZone, ZoneStopAllowsOnlyMotionThatDoesNotApproach) {
   EXPECT_FALSE(zoneStopAllows(core::Twist2{0.1, 0.0}, false));   // forward
   EXPECT_FALSE(zoneStopAllows(core::Twist2{0.1, 1.0}, false));   // forward arc
@@ -101,6 +126,9 @@ TEST(StopZoneParams, Validation) {
   p.width = -1.0;
   EXPECT_FALSE(p.validate().ok());
   EXPECT_NE(p.validate().error().message.find("stop_zone.width"), std::string::npos);
+  p = StopZoneParams{};
+  p.predict_time = -0.1;
+  EXPECT_NE(p.validate().error().message.find("stop_zone.predict_time"), std::string::npos);
 }
 
 }  // namespace
