@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 
 pecman_add_library(fleet_core
   SOURCES log.cpp yaml_reader.cpp config.cpp delta_log.cpp fleet_state.cpp fleet_ingest.cpp robot_planner.cpp
+          goal_state.cpp
   DEPS pecman::planner pecman::coord pecman::mapping pecman::core
   PRIVATE_DEPS pecman::infra_yaml)
 

@@ -88,6 +88,9 @@ struct FleetConfig {
   std::string dds_config;            ///< Cyclone XML / URI; "" = CYCLONEDDS_URI
   std::optional<dds::SecurityFiles> dds_security;  ///< dds.security (DDS Security); none = off
   std::string log_level = "info";
+  /// Goal state file (pecman-central --state; not a config key): accepted
+  /// goals are written there and a restart resumes them (goal_state.hpp).
+  std::string state_file;
 
   /// Index of the robot called `name`, -1 if none.
   int robotIndex(std::string_view name) const;

@@ -1,5 +1,5 @@
 // pecman-central: the fleet server (planner per robot, King coordinator).
-//   pecman-central --config config/central.yaml [--log-level debug]
+//   pecman-central --config config/central.yaml [--log-level debug] [--state FILE]
 // Exits 0 after SIGINT/SIGTERM (within a second), 2 on a bad command line or
 // config, 1 if the server cannot start (DDS).
 #include <pthread.h>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "central/fleet/config.hpp"
+#include "central/fleet/goal_state.hpp"
 #include "central/fleet/log.hpp"
 #include "central/fleet/server.hpp"
 #include "shared/infra/text.hpp"
@@ -19,19 +20,21 @@ namespace {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: pecman-central --config FILE.yaml [--log-level debug|info|warn|error]\n"
-               "  Plans for every robot of FILE.yaml over DDS (docs/CENTRAL.md).\n");
+               "usage: pecman-central --config FILE.yaml [--log-level debug|info|warn|error] [--state FILE]\n"
+               "  Plans for every robot of FILE.yaml over DDS (docs/CENTRAL.md).\n"
+               "  --state FILE  accepted goals are kept in FILE; a restart resumes them\n"
+               "                (e.g. /var/lib/pecman/central-goals.yaml)\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace pecman;
-  std::string config_path, level_arg;
+  std::string config_path, level_arg, state_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--config" || a == "--log-level") && i + 1 < argc) {
-      (a == "--config" ? config_path : level_arg) = argv[++i];
+    if ((a == "--config" || a == "--log-level" || a == "--state") && i + 1 < argc) {
+      (a == "--config" ? config_path : a == "--state" ? state_path : level_arg) = argv[++i];
     } else if (a == "--help" || a == "-h") {
       usage();
       return 0;
@@ -59,6 +62,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   fleet::log::setLevel(*level);
+  if (!state_path.empty()) {
+    std::string warning;
+    const int n = fleet::applyGoalState(state_path, *config, &warning);
+    if (!warning.empty()) fleet::log::warn(warning);
+    if (n > 0) fleet::log::info(state_path + ": resuming " + std::to_string(n) + " goal(s) of the previous run");
+    config->state_file = state_path;
+  }
 
   // Signals are taken synchronously by this thread (sigwait); every other
   // thread inherits the blocked mask.

@@ -23,6 +23,7 @@ FleetServer::FleetServer(FleetConfig config, dds::Participant participant)
   for (std::size_t i = 0; i < config_.robots.size(); ++i) {
     if (config_.robots[i].goal) state_.requestGoal(i, *config_.robots[i].goal);
   }
+  if (!config_.state_file.empty()) goal_file_ = std::make_unique<GoalStateFile>(config_.state_file);
 }
 
 FleetServer::~FleetServer() {

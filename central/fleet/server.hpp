@@ -29,6 +29,7 @@
 #include "central/fleet/cycle_stats.hpp"
 #include "central/fleet/delta_log.hpp"
 #include "central/fleet/fleet_state.hpp"
+#include "central/fleet/goal_state.hpp"
 #include "central/fleet/frames.hpp"
 #include "central/fleet/server_threads.hpp"
 #include "shared/msg/dds/endpoint.hpp"
@@ -106,6 +107,9 @@ class FleetServer {
 
   // server_plan.cpp
   void planRobot(Planning& p, double now);
+  /// Planner thread, after robot's planner accepted a goal: the goal state
+  /// file (--state), if any.
+  void saveGoals(std::size_t robot, const core::Vec2& accepted);
   void publishPlan(Planning& p, bool changed, double now);
   void publishTree(Planning& p);
   void coordStep(CoordLoop& loop, double now);
@@ -128,6 +132,7 @@ class FleetServer {
   FleetState state_;
   DeltaLog log_;
   ServerCounters counters_;
+  std::unique_ptr<GoalStateFile> goal_file_;  ///< --state, else null
 
   // grid mailbox (dds-rx -> ingest)
   std::mutex grid_mu_;

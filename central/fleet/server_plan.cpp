@@ -63,6 +63,18 @@ void FleetServer::runPlanner(const ThreadSpec& spec, std::size_t worker) {
   }
 }
 
+void FleetServer::saveGoals(std::size_t robot, const core::Vec2& accepted) {
+  if (!goal_file_) return;
+  std::vector<std::optional<core::Vec2>> goals(state_.size());
+  for (std::size_t j = 0; j < goals.size(); ++j) {
+    // Another robot's accepted goal; before its planner took one (start-up),
+    // its request.
+    const RobotSnapshot o = state_.snapshot(j);
+    goals[j] = j == robot ? accepted : o.planned_goal ? o.planned_goal : o.goal;
+  }
+  if (auto s = goal_file_->save(goals, config_); !s) log::warn(s.error().message + " (goal state not saved)");
+}
+
 void FleetServer::planRobot(Planning& p, double t) {
   const auto i = static_cast<std::size_t>(p.robot);
   const std::string& name = config_.robots[i].name;
@@ -76,6 +88,7 @@ void FleetServer::planRobot(Planning& p, double t) {
     } else {
       log::info(name + ": planning to (" + std::to_string(self.goal->x()) + ", " + std::to_string(self.goal->y()) +
                 "), tree " + std::to_string(p.planner->planner()->tree().liveCount()) + " nodes");
+      saveGoals(i, *self.goal);
     }
   }
   const Liveness live = livenessAt(self.pose_time, t, config_.timeouts.pose_lost_s);

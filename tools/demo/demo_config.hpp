@@ -95,6 +95,7 @@ struct RunLayout {
   std::string logs;      ///< out/logs
   std::string world;     ///< out/world (pecman-world --record)
   std::string record;    ///< out/record (the launcher's DDS recorder)
+  std::string state;     ///< out/state (pecman-central --state: the goals a restart resumes)
   std::string bus_root;  ///< /tmp/pecman-demo.<pid>: unix CAN buses (short paths for sockets)
   std::string dds_uri;   ///< file:// URI of the loopback config
   std::uint32_t domain = 0;

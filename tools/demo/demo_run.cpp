@@ -48,11 +48,12 @@ core::Result<void> Run::setup() {
   l_.logs = l_.out + "/logs";
   l_.world = l_.out + "/world";
   l_.record = l_.out + "/record";
+  l_.state = l_.out + "/state";
   l_.bus_root = "/tmp/pecman-demo." + std::to_string(::getpid());
   std::error_code ec;
-  for (const auto& d : {l_.config, l_.logs, l_.world, l_.record}) fs::remove_all(d, ec);
+  for (const auto& d : {l_.config, l_.logs, l_.world, l_.record, l_.state}) fs::remove_all(d, ec);
   for (const char* f : {"metrics.json", "demo.png", "demo-mid.png", "demo.mp4", "demo.avi"}) fs::remove(l_.out + "/" + f, ec);
-  for (const auto& d : {l_.config, l_.logs, l_.world, l_.record, l_.bus_root}) {
+  for (const auto& d : {l_.config, l_.logs, l_.world, l_.record, l_.state, l_.bus_root}) {
     fs::create_directories(d, ec);
     if (ec) return core::makeError("cannot create " + d + ": " + ec.message());
   }
@@ -127,7 +128,11 @@ core::Result<void> Run::startAll() {
     if (auto s = spawn("onboard-" + r.name, {bin("pecman-onboard"), "--config", l_.config + "/onboard.yaml",
                                              "--robot", r.name}, 0); !s) return s;
   }
-  if (auto s = spawn("central", {bin("pecman-central"), "--config", l_.config + "/central.yaml"}, 2); !s) return s;
+  if (auto s = spawn("central",
+                     {bin("pecman-central"), "--config", l_.config + "/central.yaml", "--state", l_.state + "/central-goals.yaml"},
+                     2);
+      !s)
+    return s;
   facts_.rss.assign(children_.size(), RssTrack{});
   return {};
 }

@@ -11,22 +11,29 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace pecman::fleet_testing {
 
 class CentralProcess {
  public:
   /// `yaml` is the whole config (it should set dds.domain_id).
-  explicit CentralProcess(const std::string& yaml, const char* log_level = "info") {
+  /// `extra`: more command-line arguments (e.g. --state FILE).
+  explicit CentralProcess(const std::string& yaml, const char* log_level = "info",
+                          const std::vector<std::string>& extra = {}) {
     char dir[] = "/tmp/pecman-fleet-it-XXXXXX";
     if (mkdtemp(dir) == nullptr) return;
     dir_ = dir;
     config_ = dir_ + "/central.yaml";
     std::ofstream(config_) << yaml;
+    std::vector<std::string> args = {PECMAN_CENTRAL_EXE, "--config", config_, "--log-level", log_level};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
-      execl(PECMAN_CENTRAL_EXE, PECMAN_CENTRAL_EXE, "--config", config_.c_str(), "--log-level", log_level,
-            static_cast<char*>(nullptr));
+      execv(PECMAN_CENTRAL_EXE, argv.data());
       _exit(127);
     }
   }

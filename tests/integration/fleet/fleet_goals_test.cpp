@@ -9,11 +9,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "shared/core/walls_io.hpp"
 #include "shared/msg/convert_fleet.hpp"
+#include "shared/msg/convert_nav.hpp"
+#include "shared/msg/header.hpp"
 #include "shared/msg/dds/testing/test_domain.hpp"
 #include "tests/integration/fleet/central_process.hpp"
 #include "tests/integration/fleet/fake_world.hpp"
@@ -116,6 +119,74 @@ void runFleet(const char* mode) {
 }
 
 TEST(FleetGoals, ThreeRobotsReachTheirGoalsShared) { runFleet("shared"); }
+
+// pecman-central --state: a goal sent over /robot1/goal_pose survives a
+// restart. The restarted server's first plans already lead to it, not to
+// the config's goal (without the state file they do: the test fails).
+TEST(FleetGoals, ARestartedCentralResumesTheAcceptedGoal) {
+  auto truth = core::loadWallsFile(std::string(PECMAN_SOURCE_DIR) + "/tests/integration/fleet/data/fake_world.walls");
+  ASSERT_TRUE(truth.ok()) << truth.error().message;
+  const core::Vec2 config_goal(16, 3), sent_goal(3, 16);
+  const std::vector<Case> cases = {{{"robot1", core::Pose2{0.0, 0.0, 0.0}, core::Vec2(3, 3)}, config_goal}};
+  auto domain = dds::testing::testDomainId();
+  ASSERT_TRUE(domain.ok());
+  auto opts = dds::testing::testParticipantOptions();
+  ASSERT_TRUE(opts.ok());
+  auto pp = dds::Participant::create(*opts);
+  ASSERT_TRUE(pp.ok()) << pp.error().message;
+  FakeWorldOptions wo;
+  wo.speed = 0.0;  // the robot stays at its start: only the plan's end matters
+  auto world = FakeWorld::create(*pp, *truth, {cases[0].robot}, wo);
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  auto goal = dds::Writer<msg::idl::PoseStamped>::create(*pp, "/robot1/goal_pose", dds::qos::defaults());
+  ASSERT_TRUE(goal.ok()) << goal.error().message;
+  char dir[] = "/tmp/pecman-goal-state-it-XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string state = std::string(dir) + "/goals.yaml";
+  const auto endsAt = [&](const core::Vec2& g) {
+    const std::vector<core::Vec2> p = (*world)->plan(0);
+    return !p.empty() && core::dist(p.back(), g) < 0.5;
+  };
+  const auto waitFor = [&](auto&& done, std::chrono::seconds limit) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!done() && std::chrono::steady_clock::now() - t0 < limit) std::this_thread::sleep_for(50ms);
+    return done();
+  };
+  (*world)->start();
+  {
+    CentralProcess central(configYaml(*domain, cases, "shared"), "info", {"--state", state});
+    ASSERT_TRUE(central.started());
+    ASSERT_TRUE(waitFor([&] { return endsAt(config_goal); }, 30s)) << "no plan to the config's goal";
+    // Re-sent until the plan leads there (the writer may not be matched yet).
+    ASSERT_TRUE(waitFor(
+        [&] {
+          auto m = msg::toPoseStampedMsg(core::Pose2{sent_goal.x(), sent_goal.y(), 0.0},
+                                         msg::Header{msg::RosTime{}, "map"});
+          if (m) (void)goal->write(*m);
+          std::this_thread::sleep_for(200ms);
+          return endsAt(sent_goal);
+        },
+        30s))
+        << "the sent goal was not planned to";
+    EXPECT_EQ(central.stop(), 0);
+  }
+  std::ostringstream file;
+  file << std::ifstream(state).rdbuf();
+  const std::string text = file.str();
+  EXPECT_NE(text.find("robot1: [3, 16]"), std::string::npos) << text;
+  const std::uint64_t before = (*world)->plansReceived(0);
+  CentralProcess again(configYaml(*domain, cases, "shared"), "info", {"--state", state});
+  ASSERT_TRUE(again.started());
+  ASSERT_TRUE(waitFor([&] { return (*world)->plansReceived(0) > before && !(*world)->plan(0).empty(); }, 30s))
+      << "no plan from the restarted server";
+  EXPECT_TRUE(endsAt(sent_goal)) << "the restarted server's first plan does not lead to the sent goal";
+  std::this_thread::sleep_for(1s);
+  EXPECT_TRUE(endsAt(sent_goal)) << "the restarted server went back to the config's goal";
+  EXPECT_EQ(again.stop(), 0);
+  (*world)->stop();
+  std::remove(state.c_str());
+  rmdir(dir);
+}
 TEST(FleetGoals, ThreeRobotsReachTheirGoalsIndependent) { runFleet("independent"); }
 
 }  // namespace

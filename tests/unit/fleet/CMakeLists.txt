@@ -5,6 +5,7 @@ if(NOT TARGET pecman_fleet_core)
 endif()
 pecman_add_test(fleet_test
   SOURCES config_test.cpp config_input_test.cpp delta_log_test.cpp frames_test.cpp ingest_test.cpp robot_planner_test.cpp
+          goal_state_test.cpp
   DEPS pecman::fleet_core pecman::mapping_testing)
 
 if(TARGET pecman-central AND COMMAND pecman_add_dds_test)
