@@ -4,7 +4,8 @@ demo's metrics.json. Also usable on its own:
 
     tools/soak_report.py OUT_DIR [--status N] [--warmup S] [--plot PNG]
 
-Prints per process the RSS after the warm-up, at the end and the growth; the
+Prints per process life the RSS after its warm-up, at the end, the growth and
+the least-squares slope (the end samples swing with the heap's peaks); the
 launcher's verdict; e-stops, resets, collisions and contacts; every fault and
 whether it recovered, with the recovery times per kind (central restarts:
 every robot driving again, and every robot in control again: driving or held
@@ -24,19 +25,33 @@ RECOVERY_GOAL_S = 10.0
 ONBOARD_RSS_GOAL_KB = 16 * 1024
 
 
+def slope(samples):
+    """Least-squares RSS slope [kB/min] of (t_s, rss_kB) samples: the two
+    end samples alone swing by a few MB with the heap's short peaks."""
+    n = len(samples)
+    if n < 2:
+        return 0.0
+    mt = sum(t for t, _ in samples) / n
+    mr = sum(r for _, r in samples) / n
+    var = sum((t - mt) ** 2 for t, _ in samples)
+    return 60.0 * sum((t - mt) * (r - mr) for t, r in samples) / var if var > 0 else 0.0
+
+
 def rss_table(out, warmup):
     rows = list(csv.DictReader(open(out + "/rss.csv")))
     by = {}
     for r in rows:
         by.setdefault((r["name"], r["pid"]), []).append((float(r["t_s"]), int(r["rss_kb"])))
-    print("process (pid)                     samples  span_s  rss_after_warmup_kB  rss_end_kB  growth_kB  kB/min")
+    print("process (pid)                     samples  span_s  rss_after_warmup_kB  rss_end_kB  growth_kB  kB/min"
+          "  fit_kB/min")
     ends = {}
     for (name, pid), s in sorted(by.items()):
-        w = [x for x in s if x[0] >= warmup] or s
+        w = [x for x in s if x[0] - s[0][0] >= warmup] or s
         span = w[-1][0] - w[0][0]
         growth = w[-1][1] - w[0][1]
         rate = growth / (span / 60.0) if span > 0 else 0.0
-        print(f"{name + ' (' + pid + ')':33s} {len(s):7d} {span:7.0f} {w[0][1]:20d} {w[-1][1]:11d} {growth:10d} {rate:7.1f}")
+        print(f"{name + ' (' + pid + ')':33s} {len(s):7d} {span:7.0f} {w[0][1]:20d} {w[-1][1]:11d} {growth:10d} {rate:7.1f}"
+              f" {slope(w):11.1f}")
         ends.setdefault(name.split(":")[0], []).append(max(x[1] for x in s))
     return ends
 

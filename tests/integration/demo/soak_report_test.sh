@@ -13,6 +13,11 @@ t_s,pid,name,rss_kb
 0,10,pecman-central,60000
 60,10,pecman-central,61000
 120,10,pecman-central,61100
+200,11,pecman-central,50000
+260,11,pecman-central,60000
+320,11,pecman-central,61000
+380,11,pecman-central,62000
+440,11,pecman-central,60500
 0,20,pecman-onboard:robot1,15000
 60,20,pecman-onboard:robot1,16000
 120,20,pecman-onboard:robot1,17000
@@ -41,7 +46,10 @@ awk 'BEGIN { print "t,robot,x,y,yaw,v,w,blocked";
 out=$("$script" "$dir" --warmup 60)
 echo "$out"
 expect() { grep -qF -- "$1" <<<"$out" || { echo "missing: $1" >&2; exit 1; }; }
-expect "pecman-central (10)                     3      60                61000       61100        100   100.0"
+expect "pecman-central (10)                     3      60                61000       61100        100   100.0       100.0"
+# A life's warm-up counts from its own first sample (the restarted central
+# at 200 s: from 260 s); the fit sees through the last sample's dip.
+expect "pecman-central (11)                     5     180                60000       60500        500   166.7       250.0"
 expect "pecman-onboard peak RSS per life: 11500-17000 kB, 1 of 2 lives above 16 MiB"
 expect "e-stops 1 {\"motor controller heartbeat lost\": 1}; operator resets 1; wall collisions 0"
 expect "robot-pedestrian contacts 5, the robot driving towards the pedestrian in 1 (smallest gap -0.200 m)"
