@@ -1,6 +1,6 @@
 # pecman_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
 #   A static library pecman_<name> with the alias pecman::<name>. Its
-#   include root is the repository root, so code includes "shared/core/vec2.hpp".
+#   include root is the repository root, so code includes "shared/core/geometry.hpp".
 function(pecman_add_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(pecman_${name} STATIC ${A_SOURCES})

@@ -162,7 +162,7 @@ class Planner {
     }
   };
 
-  // grow.cpp
+  // planner.cpp (tree growth)
   NodeId insertSample(const Vec2& sample, bool check_zones);
   void gatherMain(const Vec2& at, double r);  // main-tree nodes within r -> cand_
   bool chooseParentAndLink(NodeId n, bool check_zones);

@@ -1,4 +1,4 @@
-// Floor-plan generators for the Table I scenarios (see docs/SCENARIOS.md).
+// Floor-plan generators for the Table I scenarios (docs/REPRODUCTION.md; `pecman-sim render` draws them).
 #pragma once
 
 #include "shared/core/rng.hpp"

@@ -19,7 +19,7 @@ struct RenderOptions {
 /// Writes the current state as a PNG. Returns false (and why) on failure.
 core::Result<void> writeFramePng(const Simulation& sim, const std::string& path,
                                  const RenderOptions& opt = {});
-/// A scenario alone (walls, starts, goals), e.g. for docs/SCENARIOS.md.
+/// A scenario alone (walls, starts, goals), e.g. for a picture of a Table I floor plan.
 core::Result<void> writeScenarioPng(const Scenario& s, const std::string& path, int max_pixels = 600);
 
 /// MP4 animation: call add() for every frame to include.
