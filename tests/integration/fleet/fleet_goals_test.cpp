@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -51,20 +52,38 @@ std::string configYaml(std::uint32_t domain, const std::vector<Case>& cases, con
   return s + r.str();
 }
 
-void runFleet(const char* mode) {
+// The fake world's true walls, a test domain and a participant on it.
+struct Bus {
+  std::optional<core::WallMap> truth;
+  std::optional<std::uint32_t> domain;
+  std::optional<dds::Participant> pp;
+};
+
+void join(Bus& b) {
   auto truth = core::loadWallsFile(std::string(PECMAN_SOURCE_DIR) + "/tests/integration/fleet/data/fake_world.walls");
   ASSERT_TRUE(truth.ok()) << truth.error().message;
+  b.truth.emplace(std::move(*truth));
+  auto domain = dds::testing::testDomainId();
+  ASSERT_TRUE(domain.ok());
+  b.domain = *domain;
+  auto opts = dds::testing::testParticipantOptions();
+  ASSERT_TRUE(opts.ok());
+  auto pp = dds::Participant::create(*opts);
+  ASSERT_TRUE(pp.ok()) << pp.error().message;
+  b.pp.emplace(std::move(*pp));
+}
+
+void runFleet(const char* mode) {
   const std::vector<Case> cases = {
       {{"robot1", core::Pose2{3.0, 3.0, 0.0}, core::Vec2(3, 3)}, core::Vec2(16, 3)},
       {{"robot2", core::Pose2{17.0, 17.0, M_PI / 2}, core::Vec2(17, 17)}, core::Vec2(3, 16)},
       {{"robot3", core::Pose2{-4.0, 12.0, -2.5}, core::Vec2(3, 10)}, core::Vec2(17, 10)},
   };
-  auto domain = dds::testing::testDomainId();
-  ASSERT_TRUE(domain.ok());
-  auto opts = dds::testing::testParticipantOptions();
-  ASSERT_TRUE(opts.ok());
-  auto pp = dds::Participant::create(*opts);
-  ASSERT_TRUE(pp.ok()) << pp.error().message;
+  Bus bus;
+  ASSERT_NO_FATAL_FAILURE(join(bus));
+  auto& truth = bus.truth;
+  auto& domain = bus.domain;
+  auto& pp = bus.pp;
   std::vector<FakeRobot> robots;
   for (const Case& c : cases) robots.push_back(c.robot);
   auto world = FakeWorld::create(*pp, *truth, robots, FakeWorldOptions{});
@@ -124,16 +143,13 @@ TEST(FleetGoals, ThreeRobotsReachTheirGoalsShared) { runFleet("shared"); }
 // restart. The restarted server's first plans already lead to it, not to
 // the config's goal (without the state file they do: the test fails).
 TEST(FleetGoals, ARestartedCentralResumesTheAcceptedGoal) {
-  auto truth = core::loadWallsFile(std::string(PECMAN_SOURCE_DIR) + "/tests/integration/fleet/data/fake_world.walls");
-  ASSERT_TRUE(truth.ok()) << truth.error().message;
   const core::Vec2 config_goal(16, 3), sent_goal(3, 16);
   const std::vector<Case> cases = {{{"robot1", core::Pose2{0.0, 0.0, 0.0}, core::Vec2(3, 3)}, config_goal}};
-  auto domain = dds::testing::testDomainId();
-  ASSERT_TRUE(domain.ok());
-  auto opts = dds::testing::testParticipantOptions();
-  ASSERT_TRUE(opts.ok());
-  auto pp = dds::Participant::create(*opts);
-  ASSERT_TRUE(pp.ok()) << pp.error().message;
+  Bus bus;
+  ASSERT_NO_FATAL_FAILURE(join(bus));
+  auto& truth = bus.truth;
+  auto& domain = bus.domain;
+  auto& pp = bus.pp;
   FakeWorldOptions wo;
   wo.speed = 0.0;  // the robot stays at its start: only the plan's end matters
   auto world = FakeWorld::create(*pp, *truth, {cases[0].robot}, wo);
