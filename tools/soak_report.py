@@ -8,8 +8,9 @@ Prints per process life the RSS after its warm-up, at the end, the growth and
 the least-squares slope (the end samples swing with the heap's peaks); the
 launcher's verdict; e-stops, resets, collisions and contacts; every fault and
 whether it recovered, with the recovery times per kind (central restarts:
-every robot driving again, and every robot in control again: driving or held
-by its stop zone or the King layer with the new central's plan; onboard
+every robot driving again, and every robot in control again: driving, held
+by its stop zone or the King layer with the new central's plan, or given
+no path by it; onboard
 kills: that robot moving again) and how many within 10 s (issue 21 item 6),
 next to the same measure at fault-free moments of the run (world poses:
 how often a busy fleet has a robot waiting anyway); the onboard RSS at the ends of its lives
@@ -88,7 +89,7 @@ def plot(out, png):
 
 def recovery(faults):
     kinds = [("restart-central", "fleet_resumed_after_s", ""),
-             ("restart-central", "fleet_in_control_after_s", " in control (driving, or held by its stop zone or the King)"),
+             ("restart-central", "fleet_in_control_after_s", " in control (driving, or held by its stop zone, the King or no path)"),
              ("kill-onboard", "moving_again_after_s", "")]
     for kind, key, what in kinds:
         fs = [f for f in faults if f.get("fault", "").startswith(kind)]

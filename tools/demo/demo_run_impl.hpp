@@ -42,8 +42,9 @@ class Run {
   core::Result<void> startAll();
   core::Result<void> spawn(const std::string& name, std::vector<std::string> argv, int stage);
   core::Result<void> waitReady();
-  /// Standing for traffic (stop zone or a King-layer hold, nothing latched)
-  /// with a plan received after `since` [CLOCK_REALTIME s] to its goal.
+  /// Standing for traffic, nothing latched: a stop zone or a King-layer hold
+  /// with a plan received after `since` [CLOCK_REALTIME s] to its goal, or
+  /// an empty plan (no path for now) received after `since`.
   bool heldByTraffic(const RobotView& r, double since) const;
   std::string missingReadiness(const ObserverView& v, std::string* culprit) const;
   bool tick(double timeout_s);

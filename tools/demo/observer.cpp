@@ -105,6 +105,8 @@ void Observer::Impl::onPlan(std::size_t i) {
         v.plan_t = t;
         v.plan_end = pts.back();
       }
+      v.plan_any_t = t;
+      v.plan_empty = pts.empty();
       if (changed) ++v.plan_changes;
     }
     if (!changed) return;

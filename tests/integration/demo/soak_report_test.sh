@@ -54,7 +54,7 @@ expect "pecman-onboard peak RSS per life: 11500-17000 kB, 1 of 2 lives above 16 
 expect "e-stops 1 {\"motor controller heartbeat lost\": 1}; operator resets 1; wall collisions 0"
 expect "robot-pedestrian contacts 5, the robot driving towards the pedestrian in 1 (smallest gap -0.200 m)"
 expect "restart-central: 2; recovered 2, within 10 s 1 (50 %); times [s] 6.5, 12.0"
-expect "restart-central in control (driving, or held by its stop zone or the King): 2; recovered 2, within 10 s 2 (100 %); times [s] 3.0, 8.0"
+expect "restart-central in control (driving, or held by its stop zone, the King or no path): 2; recovered 2, within 10 s 2 (100 %); times [s] 3.0, 8.0"
 expect "fault-free baseline of the restart measure: 26 moments; every robot driving within 10 s at 23 (88 %); median 1.8 s; 0 not within 60 s"
 expect "kill-onboard: 1; recovered 1, within 10 s 1 (100 %); times [s] 4.2"
 # A fault that did not recover fails the report.
