@@ -10,8 +10,7 @@ launcher's verdict; e-stops, resets, collisions and contacts; every fault and
 whether it recovered, with the recovery times per kind (central restarts:
 every robot driving again, and every robot in control again: driving, held
 by its stop zone or the King layer with the new central's plan, or given
-no path by it; onboard
-kills: that robot moving again) and how many within 10 s (issue 21 item 6),
+no path by it; onboard kills: that robot moving again) and how many within 10 s (issue 21 item 6),
 next to the same measure at fault-free moments of the run (world poses:
 how often a busy fleet has a robot waiting anyway); the onboard RSS at the ends of its lives
 against 16 MiB. --plot draws the RSS of every process life over time (needs
