@@ -61,7 +61,8 @@ supervisor:               # e-stop sources and timeouts (docs/CAN.md "E-stop rea
   central_timeout: 0.15   # [s] /central/heartbeat age at which the wheels are at zero
   central_stop_ramp: 0.05 # [s] controlled stop (no latch) ramps to zero over this, before central_timeout
   central_grace: 1.0      # [s] a heartbeat older than this latches the e-stop (docs/ONBOARD.md "Link loss")
-  pose_timeout: 0.5       # [s] /<robot>/tracked_pose
+  pose_timeout: 0.5       # [s] /<robot>/tracked_pose older than this: stop (no latch)
+  pose_grace: 2.0         # [s] older than this: latched e-stop
   motor_timeout: 0.35     # [s] motor-controller heartbeat older than this: stop (no latch)
   motor_grace: 1.0        # [s] older than this: latched e-stop
   enabled: [all]          # or a list: plan_stale, central_lost, pose_stale, obstacle_in_zone,

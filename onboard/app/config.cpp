@@ -180,6 +180,7 @@ void readSupervisor(YamlSection& root, OnboardConfig& c) {
   };
   grace("central_grace", p.central_grace, p.central_timeout, "central_timeout");
   p.pose_timeout = s.number("pose_timeout", 0.5, 0.01, 60.0, "s");
+  grace("pose_grace", p.pose_grace, p.pose_timeout, "pose_timeout");
   p.motor_timeout = s.number("motor_timeout", p.motor_timeout, 0.01, 60.0, "s");
   grace("motor_grace", p.motor_grace, p.motor_timeout, "motor_timeout");
   p.enabled = readEnabled(s);
@@ -382,8 +383,8 @@ std::string describe(const OnboardConfig& c) {
     << "  control " << p.rate_hz << " Hz, timeouts plan " << p.supervisor.plan_timeout
     << " s central " << p.supervisor.central_timeout << " s (ramp "
     << p.supervisor.central_stop_ramp << " s, latch after " << p.supervisor.central_grace
-    << " s) pose " << p.supervisor.pose_timeout
-    << " s motor " << p.supervisor.motor_timeout << " s (latch after " << p.supervisor.motor_grace
+    << " s) pose " << p.supervisor.pose_timeout << " s (latch after " << p.supervisor.pose_grace
+    << " s) motor " << p.supervisor.motor_timeout << " s (latch after " << p.supervisor.motor_grace
     << " s), e-stop sources 0x" << std::hex
     << p.supervisor.enabled << std::dec << ", reset after " << c.reset_clear_time << " s clear\n"
     << "  speed " << p.limiter.max_v << " m/s (follower " << p.follower.desired_speed

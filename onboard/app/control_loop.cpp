@@ -213,7 +213,7 @@ double ControlLoop::triggerTime(std::uint32_t reason, double tick) const {
   };
   switch (reason) {
     case kReasonCentralLost: return due(in.central_t, sp.central_grace);
-    case kReasonPoseStale: return due(in.pose_t, sp.pose_timeout);
+    case kReasonPoseStale: return due(in.pose_t, sp.pose_grace);
     case kReasonMotorLost: return due(in.motor_t, sp.motor_grace);
     case kReasonExternal: {  // arrival of the topic sample or CAN frame that asserted
       const double at = core_.external().triggerTime();

@@ -145,7 +145,7 @@ core::Twist2 ControlCore::command(const core::Twist2& prev, double dt) {
   } else if (zone_hold_v_ == 0.0) {  // a zone stop begins: keep the zone this deep
     zone_hold_v_ = std::max(prev.v, kZoneHoldMin);
   }
-  if ((st.stopping & kHaltReasons) != 0) {  // no fresh plan, or the controller is silent
+  if ((st.stopping & kHaltReasons) != 0) {  // no fresh plan or pose, or the controller is silent
     ramping_ = false;
     limiter_.stopNow();
     return core::Twist2{};
@@ -204,10 +204,10 @@ const TickOutput& ControlCore::step(double t) {
   // A silent motor controller gets one at once (it may have missed the zero).
   const std::uint32_t stopping = out_.estop.stopping;
   const bool link_zero = (stopping & kReasonCentralLost) != 0 && out_.estop.link_scale <= 0.0;
-  const bool motor_lost = (stopping & kReasonMotorLost) != 0;
-  const bool motor_estop = out_.estop.active || link_zero || motor_lost;
-  const std::uint32_t motor_reasons =
-      out_.estop.active ? out_.estop.reasons : (link_zero ? kReasonCentralLost : 0u) | (motor_lost ? kReasonMotorLost : 0u);
+  // So does a stale pose (the robot does not know where it is).
+  const std::uint32_t hard = stopping & (kReasonMotorLost | kReasonPoseStale);
+  const bool motor_estop = out_.estop.active || link_zero || hard != 0;
+  const std::uint32_t motor_reasons = out_.estop.active ? out_.estop.reasons : (link_zero ? kReasonCentralLost : 0u) | hard;
   n += link_.commandFrames(t, out_.wheels, motor_estop, motor_reasons,
                            std::span<can::CanFrame>(frames_).subspan(n));
   out_.frames = std::span<const can::CanFrame>(frames_.data(), n);

@@ -56,6 +56,7 @@ core::Result<void> SupervisorParams::validate() const {
                   {"central_timeout", central_timeout},
                   {"central_grace", central_grace},
                   {"pose_timeout", pose_timeout},
+                  {"pose_grace", pose_grace},
                   {"motor_timeout", motor_timeout},
                   {"motor_grace", motor_grace}};
   for (const auto& f : timeouts) {
@@ -75,7 +76,8 @@ core::Result<void> SupervisorParams::validate() const {
     const char* timeout;
     double min;
   } graces[] = {{"central_grace", central_grace, "central_timeout", central_timeout},
-                {"motor_grace", motor_grace, "motor_timeout", motor_timeout}};
+                {"motor_grace", motor_grace, "motor_timeout", motor_timeout},
+                {"pose_grace", pose_grace, "pose_timeout", pose_timeout}};
   for (const auto& g : graces) {
     if (g.v < g.min) {
       return core::makeError(std::string("supervisor.") + g.grace + " = " + std::to_string(g.v) +
@@ -97,7 +99,7 @@ EStopSupervisor::EStopSupervisor(const SupervisorParams& p) : p_(p) {
 std::uint32_t EStopSupervisor::evaluate(double t, const SupervisorInputs& in) const {
   std::uint32_t r = 0;
   if (stale(t, in.central_t, p_.central_grace)) r |= kReasonCentralLost;
-  if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
+  if (stale(t, in.pose_t, p_.pose_grace)) r |= kReasonPoseStale;
   if (stale(t, in.motor_t, p_.motor_grace)) r |= kReasonMotorLost;
   if (in.motor_fault) r |= kReasonMotorFault;
   if (in.bus_down) r |= kReasonBusDown;
@@ -111,6 +113,7 @@ std::uint32_t EStopSupervisor::evaluateStops(double t, const SupervisorInputs& i
   if (in.plan_required && stale(t, in.plan_t, p_.plan_timeout)) r |= kReasonPlanStale;
   if (stale(t, in.central_t, p_.central_timeout - p_.central_stop_ramp)) r |= kReasonCentralLost;
   if (stale(t, in.motor_t, p_.motor_timeout)) r |= kReasonMotorLost;
+  if (stale(t, in.pose_t, p_.pose_timeout)) r |= kReasonPoseStale;
   if (in.obstacle_in_zone) r |= kReasonObstacleInZone;
   if (in.scan_in_zone) r |= kReasonScanInZone;
   return r & p_.enabled;
@@ -173,7 +176,7 @@ std::pair<double, double> EStopSupervisor::sourceAge(std::uint32_t reason, doubl
     case kReasonPlanStale: return {t - in.plan_t, p_.plan_timeout};
     case kReasonCentralLost:
       return {t - in.central_t, latch ? p_.central_grace : p_.central_timeout - p_.central_stop_ramp};
-    case kReasonPoseStale: return {t - in.pose_t, p_.pose_timeout};
+    case kReasonPoseStale: return {t - in.pose_t, latch ? p_.pose_grace : p_.pose_timeout};
     case kReasonMotorLost: return {t - in.motor_t, latch ? p_.motor_grace : p_.motor_timeout};
     default: return {-1.0, -1.0};
   }

@@ -26,6 +26,10 @@
 //
 // The motor-controller heartbeat is graded the same way: older than
 // motor_timeout, a stop (zero at once); older than motor_grace, the latch.
+// So is the pose: older than pose_timeout, a stop (zero at once, EStop
+// frames to the controllers: the robot does not know where it is); older
+// than pose_grace, the latch (a localisation or DDS stall of a loaded host
+// must not need a person; a lost localisation still does).
 // A stale plan (older than plan_timeout while following) is a stop that
 // never latches: central is alive but has not planned (a restarted central
 // planning its first trees, a slow planner); the robot waits for the next
@@ -36,7 +40,7 @@
 // caller commands zero, except motion that does not approach what is in the
 // zone (zoneStopAllows), and the stop ends when the zone is clear. Latched
 // e-stops are for faults: central lost beyond central_grace, motor
-// controller silent beyond motor_grace, pose stale, motor fault, bus
+// controller silent beyond motor_grace, pose stale beyond pose_grace, motor fault, bus
 // down/off, external.
 #pragma once
 
@@ -55,7 +59,7 @@ enum EStopReason : std::uint32_t {
   kReasonNone = 0,
   kReasonPlanStale = 1u << 0,        ///< no plan within plan_timeout (only while following; never latches)
   kReasonCentralLost = 1u << 1,      ///< central heartbeat older than central_timeout
-  kReasonPoseStale = 1u << 2,        ///< no pose within pose_timeout
+  kReasonPoseStale = 1u << 2,        ///< pose older than pose_timeout (stop) / pose_grace (latch)
   kReasonObstacleInZone = 1u << 3,   ///< a tracked obstacle inside the stop zone
   kReasonScanInZone = 1u << 4,       ///< scan points inside the stop zone
   kReasonMotorLost = 1u << 5,        ///< motor-controller heartbeat older than motor_timeout (stop) / motor_grace (latch)
@@ -74,16 +78,18 @@ inline constexpr double kNever = -std::numeric_limits<double>::infinity();
 /// The stop-zone reasons: non-latching stops (see "Stop zone" above).
 inline constexpr std::uint32_t kZoneReasons = kReasonObstacleInZone | kReasonScanInZone;
 /// Non-latching stops that command zero at once (no ramp, no zone exception).
-inline constexpr std::uint32_t kHaltReasons = kReasonPlanStale | kReasonMotorLost;
+inline constexpr std::uint32_t kHaltReasons = kReasonPlanStale | kReasonMotorLost | kReasonPoseStale;
 /// Reasons that stop the robot without latching (EStopState::stopping).
-inline constexpr std::uint32_t kStopReasons = kReasonPlanStale | kReasonCentralLost | kReasonMotorLost | kZoneReasons;
+inline constexpr std::uint32_t kStopReasons =
+    kReasonPlanStale | kReasonCentralLost | kReasonMotorLost | kReasonPoseStale | kZoneReasons;
 
 struct SupervisorParams {
   double plan_timeout = 1.0;       ///< [s]
   double central_timeout = 0.150;  ///< [s] heartbeat age at which the wheels are at zero
   double central_stop_ramp = 0.05; ///< [s] controlled stop: ramp to zero over this (0..central_timeout)
   double central_grace = 1.0;      ///< [s] heartbeat age that latches (>= central_timeout)
-  double pose_timeout = 0.25;      ///< [s]
+  double pose_timeout = 0.25;      ///< [s] pose age that stops
+  double pose_grace = 2.0;         ///< [s] pose age that latches (>= pose_timeout)
   double motor_timeout = 0.35;     ///< [s] heartbeat age that stops (every 100 ms: 3 lost + jitter)
   double motor_grace = 1.0;        ///< [s] heartbeat age that latches (>= motor_timeout)
   std::uint32_t enabled = kReasonAll;  ///< sources that can trigger (others ignored)

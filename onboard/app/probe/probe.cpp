@@ -212,7 +212,7 @@ void runScenario(Probe& p, const std::string& name) {
 
 const std::vector<std::string>& scenarioNames() {
   static const std::vector<std::string> names = {
-      "drive-straight", "drive-curve", "odrive-startup", "central-lost", "central-gap", "plan-stale", "pose-stale",
+      "drive-straight", "drive-curve", "odrive-startup", "central-lost", "central-gap", "plan-stale", "pose-stale", "pose-gap",
       "motor-lost", "motor-gap", "motor-fault", "bus-down", "external", "scan-zone", "obstacles", "latency", "coord"};
   return names;
 }

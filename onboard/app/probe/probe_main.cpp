@@ -18,7 +18,7 @@ using namespace pecman;
 
 const char* const kUsage =
     "usage: pecman-onboard-probe --config FILE [--robot NAME] --scenario NAME [options]\n"
-    "  scenarios: drive-straight drive-curve odrive-startup central-lost central-gap plan-stale pose-stale\n"
+    "  scenarios: drive-straight drive-curve odrive-startup central-lost central-gap plan-stale pose-stale pose-gap\n"
     "             motor-lost motor-gap motor-fault bus-down external scan-zone obstacles latency coord\n"
     "  --slack S          allowed lateness beyond each deadline [s] (default 0.1)\n"
     "  --start-timeout S  until the robot must drive (default 30)\n"

@@ -234,9 +234,16 @@ void stopScenario(Probe& p, const std::string& name) {
     return haltResume(p, {kReasonPlanStale, "plan_stale", off, [&] { return p.last_plan_sent; }, sp.plan_timeout, on,
                           sp.plan_timeout + 2.0});
   }
-  if (name == "pose-stale") {
+  if (name == "pose-stale" || name == "pose-gap") {
+    // pose-stale: no pose beyond pose_grace, latched; pose-gap: for less, a
+    // stop that ends by itself when poses return.
     auto [off, on] = stopAndResume(p.send_pose);
-    return tripLatchReset(p, {kReasonPoseStale, "pose_stale", off, [&] { return p.last_pose_sent; }, sp.pose_timeout, on});
+    if (name == "pose-gap") {
+      return haltResume(p, {kReasonPoseStale, "pose_gap", off, [&] { return p.last_pose_sent; }, sp.pose_timeout, on,
+                            0.5 * (sp.pose_timeout + sp.pose_grace)});
+    }
+    return tripLatchReset(p, {kReasonPoseStale, "pose_stale", off, [&] { return p.last_pose_sent; }, sp.pose_timeout, on,
+                              sp.pose_grace});
   }
   if (name == "external") {
     double t = 0.0;
@@ -289,8 +296,9 @@ void stopScenario(Probe& p, const std::string& name) {
   if (name == "scan-zone") return scanZone(p);
 }
 
-constexpr const char* kStopScenarios[] = {"central-lost", "central-gap", "plan-stale", "pose-stale", "external",
-                                          "motor-lost",   "motor-gap",   "motor-fault", "bus-down",  "scan-zone"};
+constexpr const char* kStopScenarios[] = {"central-lost", "central-gap", "plan-stale", "pose-stale", "pose-gap",
+                                          "external",     "motor-lost",  "motor-gap",  "motor-fault", "bus-down",
+                                          "scan-zone"};
 
 }  // namespace
 

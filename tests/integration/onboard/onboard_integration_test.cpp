@@ -184,6 +184,7 @@ TEST_F(OnboardIntegration, StalePlanStopsAndResumesByItself) {
   EXPECT_EQ(log.find("E-STOP"), std::string::npos);
 }
 TEST_F(OnboardIntegration, PoseStale) { EXPECT_TRUE(run("pose-stale").ok); }
+TEST_F(OnboardIntegration, PoseGapStopsAndResumesWithoutAReset) { EXPECT_TRUE(run("pose-gap").ok); }
 // The motor-controller heartbeat is graded: silent beyond motor_grace
 // latches, a shorter gap stops and resumes by itself.
 TEST_F(OnboardIntegration, MotorControllerLost) { EXPECT_TRUE(run("motor-lost").ok); }

@@ -11,6 +11,14 @@ namespace {
 
 namespace native = can::native;
 
+bool hasEStopFrame(const TickOutput& out, bool active) {
+  for (const can::CanFrame& f : out.frames) {
+    const auto e = native::decodeEStop(f);
+    if (e && e->active == active) return true;
+  }
+  return false;
+}
+
 class ControlCoreTest : public ::testing::Test {
  protected:
   ControlCoreTest() : core_(params()) {}
@@ -23,8 +31,49 @@ class ControlCoreTest : public ::testing::Test {
   void feed(double t) {
     core_.onPose(t, pose_);
     core_.onCentralHeartbeat(t);
+    feedMotor(t);
+  }
+  void feedMotor(double t) {
     core_.onCanFrame(t, native::encode(native::Heartbeat{1, native::NodeState::kRunning,
                                                          native::FaultCode::kNone, 0, 0}));
+  }
+  // While following, one source goes silent (the motor controller's
+  // heartbeat, or the pose): older than `timeout` a halt (zero, EStop frames,
+  // not latched) that its return releases without a reset; older than
+  // `grace` the latch, `reason` first.
+  void gapHaltsThenLatches(bool pose_gap, double timeout, double grace, std::uint32_t reason) {
+    startFollowing();
+    std::vector<core::Vec2> path;
+    for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
+    const double t_last = t_;
+    const auto tick = [&](double t, bool present) {
+      (void)core_.onPlan(t, path);
+      if (!pose_gap || present) core_.onPose(t, pose_);
+      core_.onCentralHeartbeat(t);
+      if (pose_gap || present) feedMotor(t);
+      return core_.step(t);
+    };
+    double t = t_last + 0.005;  // off the feed grid: no tick at the boundary
+    for (; t < t_last + 0.5 * (timeout + grace); t += 0.02) {
+      const TickOutput& out = tick(t, false);
+      EXPECT_FALSE(out.estop.active) << t;
+      if (t - t_last > timeout + 1e-9) {
+        EXPECT_EQ(out.estop.stopping, reason) << t;
+        EXPECT_EQ(out.cmd.v, 0.0) << t;
+        EXPECT_TRUE(hasEStopFrame(out, true)) << t;
+      } else {
+        EXPECT_GT(out.cmd.v, 0.3) << t;
+      }
+    }
+    EXPECT_TRUE(hasEStopFrame(tick(t, true), false));  // back: released, no reset
+    for (int i = 0; i < 50; ++i) tick(t += 0.02, true);
+    EXPECT_GT(core_.last().cmd.v, 0.3);
+    const double t_last2 = t;
+    for (t += 0.005; t < t_last2 + grace + 0.1; t += 0.02) {
+      const TickOutput& out = tick(t, false);
+      EXPECT_EQ(out.estop.latched, t - t_last2 > grace) << t;
+    }
+    EXPECT_EQ(core_.last().estop.first_reason, reason);
   }
   void startFollowing() {
     std::vector<core::Vec2> path;
@@ -107,14 +156,6 @@ TEST_F(ControlCoreTest, CentralGapIsAControlledStopThatResumes) {
   EXPECT_GT(core_.last().cmd.v, 0.3);
 }
 
-bool hasEStopFrame(const TickOutput& out, bool active) {
-  for (const can::CanFrame& f : out.frames) {
-    const auto e = native::decodeEStop(f);
-    if (e && e->active == active) return true;
-  }
-  return false;
-}
-
 // A stale plan halts at once (zero in the very tick, no EStop frame, no
 // latch) and the next plan resumes the robot without a reset (issue 21
 // item 6; before, a restarted central's first plans came too late and every
@@ -153,39 +194,15 @@ TEST_F(ControlCoreTest, StalePlanHaltsAndTheNextPlanResumes) {
 // commands), no latch, released with the first heartbeat back. Beyond
 // motor_grace: the latch.
 TEST_F(ControlCoreTest, MotorHeartbeatGapHaltsThenLatchesBeyondTheGrace) {
-  startFollowing();
   const SupervisorParams& sp = params().supervisor;
-  std::vector<core::Vec2> path;
-  for (int i = 0; i <= 50; ++i) path.emplace_back(0.1 * i, 0.0);
-  const double t_hb = t_;
-  const auto tick = [&](double t, bool motor) {
-    (void)core_.onPlan(t, path);
-    core_.onPose(t, pose_);
-    core_.onCentralHeartbeat(t);
-    if (motor) feed(t);
-    return core_.step(t);
-  };
-  double t = t_hb + 0.005;  // off the heartbeat grid: no tick at the boundary
-  for (; t < t_hb + 0.5 * (sp.motor_timeout + sp.motor_grace); t += 0.02) {
-    const TickOutput& out = tick(t, false);
-    EXPECT_FALSE(out.estop.active) << t;
-    if (t - t_hb > sp.motor_timeout + 1e-9) {
-      EXPECT_EQ(out.estop.stopping, static_cast<std::uint32_t>(kReasonMotorLost)) << t;
-      EXPECT_EQ(out.cmd.v, 0.0) << t;
-      EXPECT_TRUE(hasEStopFrame(out, true)) << t;
-    } else {
-      EXPECT_GT(out.cmd.v, 0.3) << t;
-    }
-  }
-  EXPECT_TRUE(hasEStopFrame(tick(t, true), false));  // heartbeat back: released, no reset
-  for (int i = 0; i < 50; ++i) tick(t += 0.02, true);
-  EXPECT_GT(core_.last().cmd.v, 0.3);
-  const double t_hb2 = t;
-  for (t += 0.005; t < t_hb2 + sp.motor_grace + 0.1; t += 0.02) {
-    const TickOutput& out = tick(t, false);
-    EXPECT_EQ(out.estop.latched, t - t_hb2 > sp.motor_grace) << t;
-  }
-  EXPECT_EQ(core_.last().estop.first_reason, kReasonMotorLost);
+  gapHaltsThenLatches(false, sp.motor_timeout, sp.motor_grace, kReasonMotorLost);
+}
+
+// The pose the same way (a 0.5-1 s stall of /tracked_pose on a loaded host
+// latched before and needed a reset).
+TEST_F(ControlCoreTest, PoseGapHaltsThenLatchesBeyondTheGrace) {
+  const SupervisorParams& sp = params().supervisor;
+  gapHaltsThenLatches(true, sp.pose_timeout, sp.pose_grace, kReasonPoseStale);
 }
 
 // A loss longer than central_grace latches: EStop frame first, needs a reset.

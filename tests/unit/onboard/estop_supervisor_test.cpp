@@ -58,7 +58,7 @@ TEST(EStopSupervisor, EverySourceLatchesUntilReset) {
   const SourceCase cases[] = {
       {"central", kReasonCentralLost,
        [&](auto& in, double t) { in.central_t = t - p.central_grace - 0.001; }},
-      {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_timeout - 0.01; }},
+      {"pose", kReasonPoseStale, [&](auto& in, double t) { in.pose_t = t - p.pose_grace - 0.01; }},
       {"motor heartbeat", kReasonMotorLost,
        [&](auto& in, double t) { in.motor_t = t - p.motor_grace - 0.01; }},
       {"motor fault", kReasonMotorFault, [](auto& in, double) { in.motor_fault = true; }},
@@ -141,6 +141,32 @@ TEST(EStopSupervisor, MotorHeartbeatIsGraded) {
   EXPECT_TRUE(st.latched);
   EXPECT_EQ(st.first_reason, kReasonMotorLost);
   EXPECT_NE(std::string(st.text.data()).find("(1.010 s > 1.000 s)"), std::string::npos) << st.text.data();
+}
+
+// The pose is graded too: a soak on a loaded host latched "pose stale" twice
+// in an hour (a 0.5-1.0 s gap in /robot1/tracked_pose with world and central
+// alive) and each needed a reset. Older than pose_timeout: a stop that ends
+// when poses return; older than pose_grace: the latch.
+TEST(EStopSupervisor, PoseGapIsGraded) {
+  ASSERT_DOUBLE_EQ(SupervisorParams{}.pose_grace, 2.0);
+  OneLateSource src(&SupervisorInputs::pose_t);
+  const double timeout = SupervisorParams{}.pose_timeout;
+  const auto at = [&](double t, double pose_t) { return src.at(t, pose_t); };
+  EXPECT_EQ(at(1.0 + timeout - 0.01, 1.0).stopping, 0u);
+  EStopState st = at(1.0 + timeout + 0.01, 1.0);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonPoseStale));
+  EXPECT_NE(std::string(st.text.data()).find("resumes by itself"), std::string::npos) << st.text.data();
+  EXPECT_NE(kHaltReasons & kReasonPoseStale, 0u) << "zero at once, not a ramp";
+  st = at(2.99, 1.0);
+  EXPECT_FALSE(st.latched);
+  st = at(3.0, 3.0);  // poses are back
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, 0u);
+  st = at(5.01, 3.0);
+  EXPECT_TRUE(st.latched);
+  EXPECT_EQ(st.first_reason, kReasonPoseStale);
+  EXPECT_NE(std::string(st.text.data()).find("(2.010 s > 2.000 s)"), std::string::npos) << st.text.data();
 }
 
 // Stop zone (issue 21 item 3): occupancy stops without latching and the
