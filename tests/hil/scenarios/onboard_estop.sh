@@ -19,7 +19,7 @@
 onboard_bus_up pecman
 onboard_start
 fails=""
-for s in central-lost plan-stale pose-stale external scan-zone; do
+for s in central-lost plan-stale pose-stale pose-gap external scan-zone; do
   probe_run "$s" "$s" || fails="$fails $s"
 done
 probe_run motor-gap motor-gap --motor-pid "$sim" || fails="$fails motor-gap"
@@ -29,4 +29,4 @@ probe_run latency latency --repeat 20 || fails="$fails latency"
 onboard_down
 grep -h '^HIL-METRIC' probe-*.log
 [ -z "$fails" ] || hil_fail "e-stop scenarios failed:$fails"
-echo "onboard_estop: every source stopped the robot; latching ones stayed latched and reset, the stops (plan, motor gap, zone) released by themselves"
+echo "onboard_estop: every source stopped the robot; latching ones stayed latched and reset, the stops (plan, pose gap, motor gap, zone) released by themselves"

@@ -119,54 +119,49 @@ TEST(EStopSupervisor, StalePlanStopsAndResumesWithoutLatching) {
   EXPECT_STREQ(back.text.data(), "ok");
 }
 
+// A graded source (`stamp`): older than `timeout` a stop that names it
+// (`stop_text`) and ends when the source is back, older than `grace` the
+// latch (`latch_text`).
+void expectGraded(double SupervisorInputs::*stamp, std::uint32_t reason, double timeout, double grace,
+                  const char* stop_text, const char* latch_text) {
+  OneLateSource src(stamp);
+  const auto at = [&](double t, double source_t) { return src.at(t, source_t); };
+  EXPECT_EQ(at(1.0 + timeout - 0.01, 1.0).stopping, 0u);
+  EStopState st = at(1.0 + timeout + 0.01, 1.0);
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, reason);
+  EXPECT_NE(std::string(st.text.data()).find(stop_text), std::string::npos) << st.text.data();
+  EXPECT_FALSE(at(1.0 + grace - 0.01, 1.0).latched);
+  const double back = 1.0 + grace;
+  st = at(back, back);  // the source is back
+  EXPECT_FALSE(st.active);
+  EXPECT_EQ(st.stopping, 0u);
+  st = at(back + grace + 0.01, back);
+  EXPECT_TRUE(st.latched);
+  EXPECT_EQ(st.first_reason, reason);
+  EXPECT_NE(std::string(st.text.data()).find(latch_text), std::string::npos) << st.text.data();
+}
+
 // The motor-controller heartbeat is graded like central's: older than
 // motor_timeout a stop that ends when heartbeats return (a controller
 // process delayed by a loaded host), older than motor_grace the latch.
 TEST(EStopSupervisor, MotorHeartbeatIsGraded) {
-  ASSERT_DOUBLE_EQ(SupervisorParams{}.motor_timeout, 0.35);
-  ASSERT_DOUBLE_EQ(SupervisorParams{}.motor_grace, 1.0);
-  OneLateSource src(&SupervisorInputs::motor_t);
-  const auto at = [&](double t, double motor_t) { return src.at(t, motor_t); };
-  EXPECT_EQ(at(1.34, 1.0).stopping, 0u);
-  EStopState st = at(1.36, 1.0);
-  EXPECT_FALSE(st.active);
-  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonMotorLost));
-  EXPECT_NE(std::string(st.text.data()).find("motor controller heartbeat late"), std::string::npos) << st.text.data();
-  st = at(1.99, 1.0);
-  EXPECT_FALSE(st.latched);
-  st = at(2.0, 2.0);  // heartbeats are back
-  EXPECT_FALSE(st.active);
-  EXPECT_EQ(st.stopping, 0u);
-  st = at(3.01, 2.0);
-  EXPECT_TRUE(st.latched);
-  EXPECT_EQ(st.first_reason, kReasonMotorLost);
-  EXPECT_NE(std::string(st.text.data()).find("(1.010 s > 1.000 s)"), std::string::npos) << st.text.data();
+  const SupervisorParams p;
+  ASSERT_DOUBLE_EQ(p.motor_timeout, 0.35);
+  ASSERT_DOUBLE_EQ(p.motor_grace, 1.0);
+  expectGraded(&SupervisorInputs::motor_t, kReasonMotorLost, p.motor_timeout, p.motor_grace,
+               "motor controller heartbeat late", "(1.010 s > 1.000 s)");
 }
 
-// The pose is graded too: a soak on a loaded host latched "pose stale" twice
-// in an hour (a 0.5-1.0 s gap in /robot1/tracked_pose with world and central
-// alive) and each needed a reset. Older than pose_timeout: a stop that ends
-// when poses return; older than pose_grace: the latch.
+// The pose is graded too: the 60-minute soaks on a loaded host latched
+// "pose stale" in 3 incidents (0.5-1.0 s gaps in /tracked_pose with world
+// and central alive), each needing a reset. It halts at once (no ramp).
 TEST(EStopSupervisor, PoseGapIsGraded) {
-  ASSERT_DOUBLE_EQ(SupervisorParams{}.pose_grace, 2.0);
-  OneLateSource src(&SupervisorInputs::pose_t);
-  const double timeout = SupervisorParams{}.pose_timeout;
-  const auto at = [&](double t, double pose_t) { return src.at(t, pose_t); };
-  EXPECT_EQ(at(1.0 + timeout - 0.01, 1.0).stopping, 0u);
-  EStopState st = at(1.0 + timeout + 0.01, 1.0);
-  EXPECT_FALSE(st.active);
-  EXPECT_EQ(st.stopping, static_cast<std::uint32_t>(kReasonPoseStale));
-  EXPECT_NE(std::string(st.text.data()).find("resumes by itself"), std::string::npos) << st.text.data();
+  const SupervisorParams p;
+  ASSERT_DOUBLE_EQ(p.pose_grace, 2.0);
   EXPECT_NE(kHaltReasons & kReasonPoseStale, 0u) << "zero at once, not a ramp";
-  st = at(2.99, 1.0);
-  EXPECT_FALSE(st.latched);
-  st = at(3.0, 3.0);  // poses are back
-  EXPECT_FALSE(st.active);
-  EXPECT_EQ(st.stopping, 0u);
-  st = at(5.01, 3.0);
-  EXPECT_TRUE(st.latched);
-  EXPECT_EQ(st.first_reason, kReasonPoseStale);
-  EXPECT_NE(std::string(st.text.data()).find("(2.010 s > 2.000 s)"), std::string::npos) << st.text.data();
+  expectGraded(&SupervisorInputs::pose_t, kReasonPoseStale, p.pose_timeout, p.pose_grace, "resumes by itself",
+               "(2.010 s > 2.000 s)");
 }
 
 // Stop zone (issue 21 item 3): occupancy stops without latching and the
