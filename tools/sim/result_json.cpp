@@ -25,6 +25,8 @@ nlohmann::json toJson(const TrialResult& r, bool timing) {
                       {"wall_collisions", a.wall_collisions},
                       {"ped_collisions", a.ped_collisions},
                       {"robot_collisions", a.robot_collisions},
+                      {"ped_contacts", a.ped_contacts},
+                      {"robot_contacts", a.robot_contacts},
                       {"walls_discovered", a.walls_discovered},
                       {"walls_received", a.walls_received},
                       {"stopped_steps", a.stopped_steps}});
@@ -44,6 +46,8 @@ nlohmann::json toJson(const TrialResult& r, bool timing) {
   j["collisions"] = r.collisions;
   j["ped_collisions"] = r.ped_collisions;
   j["robot_collisions"] = r.robot_collisions;
+  j["ped_contacts"] = r.ped_contacts;
+  j["robot_contacts"] = r.robot_contacts;
   j["steps"] = r.steps;
   j["wall_ms"] = timing ? r.wall_ms : 0.0;
   j["agents"] = agents;

@@ -66,8 +66,10 @@ struct AgentResult {
   int static_skipped = 0;
   double replan_ms = 0.0;        ///< planner time in calls that changed the tree
   int wall_collisions = 0;       ///< motion steps refused by a true wall
-  int ped_collisions = 0;        ///< steps in contact with a pedestrian
-  int robot_collisions = 0;      ///< steps in contact with another robot
+  int ped_collisions = 0;        ///< steps in contact with a pedestrian (contact time / dt)
+  int robot_collisions = 0;      ///< steps in contact with another robot (contact time / dt)
+  int ped_contacts = 0;          ///< contacts with a pedestrian: onsets (one per touch, however long)
+  int robot_contacts = 0;        ///< contacts with another robot: onsets
   int walls_discovered = 0;      ///< wall portions found by its own LiDAR
   int walls_received = 0;        ///< wall portions received from teammates
   int stopped_steps = 0;         ///< steps without a valid path
@@ -86,8 +88,10 @@ struct TrialResult {
   int replans = 0;
   double replan_ms_total = 0.0;
   int collisions = 0;            ///< wall collisions (all agents)
-  int ped_collisions = 0;
-  int robot_collisions = 0;
+  int ped_collisions = 0;        ///< contact steps summed over the agents
+  int robot_collisions = 0;      ///< contact steps summed over the agents (both of a pair)
+  int ped_contacts = 0;          ///< onsets, summed over the agents
+  int robot_contacts = 0;        ///< onsets, one per pair and touch
   int steps = 0;
   double wall_ms = 0.0;          ///< wall-clock time of the trial
   bool faults = false;           ///< fault injection was on (summary.json gets the counters)
@@ -147,6 +151,8 @@ class Simulation {
   CorridorLayer* layer_ = nullptr;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<Pedestrian> peds_;
+  std::vector<char> robot_touch_;  ///< [i * n + j], i < j: in contact at the last step
+  std::vector<char> ped_touch_;    ///< [i * peds + k]
   core::Rng world_rng_;
   std::vector<core::Vec2> ray_dirs_;  // LiDAR ray directions (scanAndShare)
   double time_ = 0.0;

@@ -123,18 +123,33 @@ void Simulation::move() {
       a.res.time_s = time_ + dt;
     }
   }
-  // Contacts (robots stay physically present at their goals).
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
+  // Contacts (robots stay physically present at their goals): steps in
+  // contact, and onsets (a touch that lasts counts once).
+  const std::size_t n = agents_.size(), np = peds_.size();
+  robot_touch_.resize(n * n, 0);
+  ped_touch_.resize(n * np, 0);
+  for (std::size_t i = 0; i < n; ++i) {
     Agent& a = *agents_[i];
-    for (std::size_t j = i + 1; j < agents_.size(); ++j) {
-      if (core::dist(a.pos, agents_[j]->pos) < 2.0 * r - 1e-9) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool touch = core::dist(a.pos, agents_[j]->pos) < 2.0 * r - 1e-9;
+      if (touch) {
         ++a.res.robot_collisions;
         ++agents_[j]->res.robot_collisions;
+        if (!robot_touch_[i * n + j]) {
+          ++a.res.robot_contacts;
+          ++agents_[j]->res.robot_contacts;
+        }
       }
+      robot_touch_[i * n + j] = touch;
     }
-    if (a.done && a.res.time_s < time_) continue;  // parked: pedestrians walk around it
-    for (const Pedestrian& p : peds_) {
-      if (core::dist(a.pos, p.pos) < r + config_.ped_radius - 1e-9) ++a.res.ped_collisions;
+    const bool parked = a.done && a.res.time_s < time_;  // pedestrians walk around it
+    for (std::size_t k = 0; k < np; ++k) {
+      const bool touch = !parked && core::dist(a.pos, peds_[k].pos) < r + config_.ped_radius - 1e-9;
+      if (touch) {
+        ++a.res.ped_collisions;
+        if (!ped_touch_[i * np + k]) ++a.res.ped_contacts;
+      }
+      ped_touch_[i * np + k] = touch;
     }
   }
 }
@@ -190,8 +205,11 @@ TrialResult Simulation::result() const {
     r.collisions += a.wall_collisions;
     r.ped_collisions += a.ped_collisions;
     r.robot_collisions += a.robot_collisions;
+    r.ped_contacts += a.ped_contacts;
+    r.robot_contacts += a.robot_contacts;
     r.agents.push_back(a);
   }
+  r.robot_contacts /= 2;  // each pair's onset is in both agents' counts
   return r;
 }
 

@@ -104,6 +104,30 @@ TEST(SimulationTest, WithoutPedestriansThereAreNoPedestrianContacts) {
   EXPECT_EQ(r.ped_collisions, 0);
 }
 
+// Contacts are counted twice (issue 20 item 4): steps in contact (contact
+// time / dt, *_collisions) and onsets (*_contacts: a touch counts once
+// however long it lasts; robot onsets once per pair in the trial total).
+// Office seed 1 (30 pedestrians) has pedestrian touches lasting several steps.
+TEST(SimulationTest, ContactsCountOnsetsBesideContactSteps) {
+  const TrialResult r = runTrial("office", 1, true, planner::Strategy::kLazyEager);
+  ASSERT_GT(r.ped_collisions, 0) << "the trial this test relies on has no pedestrian contact any more";
+  EXPECT_GE(r.ped_contacts, 1);
+  EXPECT_LT(r.ped_contacts, r.ped_collisions) << "every touch lasted one step only?";
+  int ped = 0, robot = 0;
+  for (const AgentResult& a : r.agents) {
+    EXPECT_LE(a.ped_contacts, a.ped_collisions);
+    EXPECT_EQ(a.ped_contacts == 0, a.ped_collisions == 0);
+    EXPECT_LE(a.robot_contacts, a.robot_collisions);
+    ped += a.ped_contacts;
+    robot += a.robot_contacts;
+  }
+  EXPECT_EQ(r.ped_contacts, ped);
+  EXPECT_EQ(r.robot_contacts * 2, robot);
+  const auto j = toJson(r, false);
+  EXPECT_EQ(j.at("ped_contacts").get<int>(), r.ped_contacts);
+  EXPECT_EQ(j.at("agents").at(0).at("ped_contacts").get<int>(), r.agents[0].ped_contacts);
+}
+
 TEST(SimulationTest, KingLayerOffStillRunsTheLoop) {
   const TrialResult r = runTrial("office", 2, true, planner::Strategy::kLazyEager, false);
   EXPECT_EQ(r.collisions, 0);
