@@ -65,13 +65,14 @@ std::string formatGoalState(const std::vector<std::optional<core::Vec2>>& goals,
 int applyGoalState(const std::string& path, FleetConfig& config, std::string* warning) {
   struct stat st{};
   if (::lstat(path.c_str(), &st) != 0 && errno == ENOENT) return 0;  // first start
-  auto text = infra::readRegularFile(path, kMaxStateBytes);
-  auto goals = text ? parseGoalState(*text, path, config)
-                    : core::Result<std::vector<std::optional<core::Vec2>>>(text.error());
-  if (!goals) {
-    if (warning) *warning = goals.error().message + "; starting from the config's goals";
+  const auto refuse = [&](const core::Error& e) {
+    if (warning) *warning = e.message + "; starting from the config's goals";
     return 0;
-  }
+  };
+  auto text = infra::readRegularFile(path, kMaxStateBytes);
+  if (!text) return refuse(text.error());
+  auto goals = parseGoalState(*text, path, config);
+  if (!goals) return refuse(goals.error());
   int n = 0;
   for (std::size_t i = 0; i < goals->size(); ++i) {
     if (!(*goals)[i]) continue;

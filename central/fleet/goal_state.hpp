@@ -3,7 +3,7 @@
 // Without it a restarted server starts from config/central.yaml's goals and
 // every robot turns towards a goal the operator replaced long ago, until
 // someone sends the goals again. With `pecman-central --state FILE` every
-// accepted /<robot>/goal_pose request is written to FILE (a temporary file
+// goal a robot's planner accepts (config or /<robot>/goal_pose) is written to FILE (a temporary file
 // renamed over it: a crash leaves the old or the new file, never half of
 // one), and at start-up the goals in FILE replace the config's:
 //
@@ -43,12 +43,11 @@ std::string formatGoalState(const std::vector<std::optional<core::Vec2>>& goals,
 /// file was not usable (0 goals then).
 int applyGoalState(const std::string& path, FleetConfig& config, std::string* warning);
 
-/// Writes the goal state file (serialised: DDS callbacks may call it from
-/// more than one thread).
+/// Writes the goal state file (serialised: every robot's planner thread
+/// saves when its planner accepts a goal).
 class GoalStateFile {
  public:
   explicit GoalStateFile(std::string path) : path_(std::move(path)) {}
-  const std::string& path() const { return path_; }
   core::Result<void> save(const std::vector<std::optional<core::Vec2>>& goals, const FleetConfig& config);
 
  private:

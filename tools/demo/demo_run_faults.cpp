@@ -105,11 +105,12 @@ void Run::measureCentralKill(FaultState& f, const ObserverView& v, double age) {
 }
 
 bool Run::heldByTraffic(const RobotView& r, double since) const {
-  // The new central has no path for it now (another robot in the only way):
-  // it stands on the central's word, as in a fault-free fleet.
-  if (!r.estop_latched && r.plan_any_t > since && r.plan_empty) return true;
-  const bool plan_to_goal = r.plan_t > since && (r.plan_end - r.goal).norm() <= w_.goal_tolerance;
-  const bool zone_only = r.estop_active && !r.estop_latched && (r.estop_reasons & kZoneBits) != 0 &&
+  if (r.estop_latched || r.plan_t <= since) return false;  // latched, or no plan from the new central yet
+  // No path for now (another robot in the only way): it stands on the
+  // central's word, as in a fault-free fleet.
+  if (r.plan_empty) return true;
+  const bool plan_to_goal = (r.plan_end - r.goal).norm() <= w_.goal_tolerance;
+  const bool zone_only = r.estop_active && (r.estop_reasons & kZoneBits) != 0 &&
                          (r.estop_reasons & ~kZoneBits) == 0;
   const bool king_hold = !r.estop_active && r.coord_mode == static_cast<int>(core::CoordMode::kHold);
   return plan_to_goal && (zone_only || king_hold);
@@ -188,9 +189,8 @@ void Run::measureFault(FaultState& f, const ObserverView& v) {
         for (std::size_t k = 0; k < v.robots.size(); ++k) f.pos_settled[k] = v.robots[k].pose.position();
       }
       // Every robot driving again (or at its goal); and the weaker "in
-      // control": each robot drives again or stands for traffic: held by its
-      // stop zone or the King layer with the new central's plan to its
-      // current goal on board, or stopped by the new central's empty plan. Fault-free stretches of a busy fleet have such
+      // control": each robot drives again or stands for traffic
+      // (heldByTraffic). Fault-free stretches of a busy fleet have such
       // waits too (tools/soak_report.py gives that baseline).
       bool resumed = f.settled, in_control = f.settled;
       const double new_beat = f.t_real + f.result.value("heartbeat_after_s", 0.0);

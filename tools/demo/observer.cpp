@@ -101,12 +101,9 @@ void Observer::Impl::onPlan(std::size_t i) {
       ++v.plans;
       if (pts.empty()) ++v.empty_plans;
       if (!pts.empty() && v.first_plan_t < 0) v.first_plan_t = t;
-      if (!pts.empty()) {
-        v.plan_t = t;
-        v.plan_end = pts.back();
-      }
-      v.plan_any_t = t;
+      v.plan_t = t;
       v.plan_empty = pts.empty();
+      if (!pts.empty()) v.plan_end = pts.back();
       if (changed) ++v.plan_changes;
     }
     if (!changed) return;

@@ -46,10 +46,9 @@ struct RobotView {
   std::uint64_t plans = 0;        ///< plan samples received
   std::uint64_t plan_changes = 0; ///< of those, different from the previous one
   std::uint64_t empty_plans = 0;  ///< "no path: stop"
-  double plan_t = -1.0;           ///< receipt of the newest non-empty plan
-  core::Vec2 plan_end{0.0, 0.0};  ///< its last point ("map")
-  double plan_any_t = -1.0;       ///< receipt of the newest plan, empty or not
+  double plan_t = -1.0;           ///< receipt of the newest plan
   bool plan_empty = false;        ///< that plan is empty ("no path: stop")
+  core::Vec2 plan_end{0.0, 0.0};  ///< last point of the newest non-empty plan ("map")
   bool estop_known = false;
   bool estop_active = true;
   bool estop_latched = false;     ///< text says "e-stop at" (not "waiting for inputs")

@@ -92,6 +92,18 @@ void haltResume(Probe& p, const Trip& tr) {
   p.metric(std::string(tr.name) + "_resume_s", p.now() - t_back);
 }
 
+// A graded source (stop after its timeout, latch after `grace`): a gap
+// shorter than the grace must stop and resume by itself; staying away past
+// the grace must latch and need a reset.
+void graded(Probe& p, bool gap, double grace, Trip tr) {
+  if (gap) {
+    tr.hold = 0.5 * (tr.timeout + grace);
+    return haltResume(p, tr);
+  }
+  tr.hold = grace;
+  tripLatchReset(p, tr);
+}
+
 }  // namespace
 
 void latency(Probe& p) {
@@ -235,15 +247,10 @@ void stopScenario(Probe& p, const std::string& name) {
                           sp.plan_timeout + 2.0});
   }
   if (name == "pose-stale" || name == "pose-gap") {
-    // pose-stale: no pose beyond pose_grace, latched; pose-gap: for less, a
-    // stop that ends by itself when poses return.
     auto [off, on] = stopAndResume(p.send_pose);
-    if (name == "pose-gap") {
-      return haltResume(p, {kReasonPoseStale, "pose_gap", off, [&] { return p.last_pose_sent; }, sp.pose_timeout, on,
-                            0.5 * (sp.pose_timeout + sp.pose_grace)});
-    }
-    return tripLatchReset(p, {kReasonPoseStale, "pose_stale", off, [&] { return p.last_pose_sent; }, sp.pose_timeout, on,
-                              sp.pose_grace});
+    return graded(p, name == "pose-gap", sp.pose_grace,
+                  {kReasonPoseStale, name == "pose-gap" ? "pose_gap" : "pose_stale", off,
+                   [&] { return p.last_pose_sent; }, sp.pose_timeout, on});
   }
   if (name == "external") {
     double t = 0.0;
@@ -255,14 +262,9 @@ void stopScenario(Probe& p, const std::string& name) {
     // less, a stop that ends by itself when the heartbeats return.
     if (p.opt.motor_pid <= 0) return p.fail(name + " needs --motor-pid PID (the motor simulator)");
     const int pid = p.opt.motor_pid;
-    if (name == "motor-gap") {
-      return haltResume(p, {kReasonMotorLost, "motor_gap", [pid] { ::kill(pid, SIGSTOP); },
-                            [&] { return p.world.controllerHeartbeatT(); }, sp.motor_timeout,
-                            [pid] { ::kill(pid, SIGCONT); }, 0.5 * (sp.motor_timeout + sp.motor_grace)});
-    }
-    return tripLatchReset(p, {kReasonMotorLost, "motor_lost", [pid] { ::kill(pid, SIGSTOP); },
-                              [&] { return p.world.controllerHeartbeatT(); }, sp.motor_timeout,
-                              [pid] { ::kill(pid, SIGCONT); }, sp.motor_grace});
+    return graded(p, name == "motor-gap", sp.motor_grace,
+                  {kReasonMotorLost, name == "motor-gap" ? "motor_gap" : "motor_lost", [pid] { ::kill(pid, SIGSTOP); },
+                   [&] { return p.world.controllerHeartbeatT(); }, sp.motor_timeout, [pid] { ::kill(pid, SIGCONT); }});
   }
   if (name == "motor-fault") {
     // --trigger-cmd puts the controller into fault (e.g. kill -USR1 <pecman-motor-sim>);
