@@ -22,16 +22,22 @@ constexpr const char* kHelp = R"(usage: pecman-sim run (--scenario NAME | --map 
                      --seed K --out DIR [--render] [--no-timing] [--time-limit S]
                      [--start X,Y/X,Y/...] [--goal X,Y/X,Y/...] [--iterations N]
                      [--drop-rate P] [--kill-planner [A@]T,...] [--restart [A@]T,...]
-                     [--plan-timeout S]
+                     [--plan-timeout S] [--unknown-is-wall]
                      [--king on|off]
 
 Runs one trial of the PECMAN loop and writes DIR/summary.json (with --render
 also DIR/final.png and DIR/run.mp4). Scenarios: building, office, warehouse,
 hospital, airport, campus, university (cross mode: agents start at corners
 and go to the opposite corners). --map loads a ROS map_server map (YAML + PGM/PNG),
---walls the walls text format; start/goal pairs are picked automatically in
-free space (every start and goal 2 robot radii + 0.5 m from every other) unless given (one --start/--goal point per agent: their number is
-the agent count, --agents must agree; no two closer than two robot radii).
+--walls the walls text format. Start/goal pairs are picked automatically
+unless given: on a map in its known-free cells (not unknown, not occupied),
+connected through them at the planner's clearance, every start and goal 2
+robot radii + 0.5 m from every other; on walls anywhere clear of walls; a
+map or walls file with no room for them is an error. Pedestrians walk only
+on a map's known-free cells. Given points: one --start/--goal point per
+agent (their number is the agent count, --agents must agree; no two closer
+than two robot radii). --unknown-is-wall traces the map's unknown cells as
+walls too (the walls are then the outline of its free space).
 --king off disables Phase 4 (Global King corridor coordination, on by default as in the paper's trials). --no-timing writes the clock-measured values as 0 so
 that the summary is bit-identical for the same inputs.
 Exit status: 0 all agents reached their goals, 1 some did not, 2 bad input.
@@ -82,8 +88,14 @@ int cmdRun(int argc, char** argv) {
       std::fprintf(stderr, "pecman-sim run: %s\n", p.error().message.c_str());
     }
   }
+  nlohmann::json summary = sim::toJson(r, timing);
+  const sim::Scenario& sc = simulation.scenario();
+  for (std::size_t i = 0; i < summary["agents"].size() && i < sc.starts.size(); ++i) {
+    summary["agents"][i]["start"] = {sc.starts[i].x(), sc.starts[i].y()};
+    summary["agents"][i]["goal"] = {sc.goals[i].x(), sc.goals[i].y()};
+  }
   std::ofstream f(out + "/summary.json");
-  f << sim::toJson(r, timing).dump(2) << "\n";
+  f << summary.dump(2) << "\n";
   if (!f) {
     std::fprintf(stderr, "pecman-sim run: cannot write %s/summary.json\n", out.c_str());
     return 1;

@@ -135,21 +135,32 @@ bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, doub
   return comp[s] == comp[t];
 }
 
-SolidFn occupiedCells(core::OccupancyGrid grid, double occupied_above) {
+MapCells mapCells(core::OccupancyGrid grid, double occupied_above, double free_below) {
   auto g = std::make_shared<const core::OccupancyGrid>(std::move(grid));
-  return [g, occupied_above](core::Vec2 p) {
+  // The cell under p (map frame), or nothing outside the grid.
+  const auto cell = [g](core::Vec2 p) -> std::optional<std::int8_t> {
     const double c = std::cos(g->origin.yaw), s = std::sin(g->origin.yaw);
     const double dx = p.x() - g->origin.x, dy = p.y() - g->origin.y;
     const double gx = (c * dx + s * dy) / g->resolution, gy = (-s * dx + c * dy) / g->resolution;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < g->width && gy < g->height)) return false;
-    return g->at(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy)) > occupied_above;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < g->width && gy < g->height)) return std::nullopt;
+    return g->at(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy));
   };
+  MapCells m;
+  m.solid = [cell, occupied_above](core::Vec2 p) {
+    const auto v = cell(p);
+    return v && *v > occupied_above;
+  };
+  m.known_free = [cell, free_below](core::Vec2 p) {
+    const auto v = cell(p);
+    return v && *v >= 0 && *v < free_below;
+  };
+  return m;
 }
 
 core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, int agents,
                                        std::uint64_t seed, const std::vector<Vec2>& starts,
                                        const std::vector<Vec2>& goals, double robot_radius,
-                                       std::optional<int> iterations, const SolidFn& solid) {
+                                       std::optional<int> iterations, const MapCells& cells) {
   Scenario s;
   s.name = std::move(name);
   const double area = walls.bounds().width() * walls.bounds().height();
@@ -159,11 +170,30 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   s.step = area > 4000.0 ? 1.5 : 1.0;
   s.walls = std::move(walls);
   const double res = std::max(0.1, std::sqrt(area / 4e6));
-  FreeGrid g(s.walls, robot_radius, res, solid);
+  // Given pairs need only be out of walls and solid; automatic ones also lie
+  // in and connect through known-free cells, with the robot's disc on them
+  // (its centre and 8 points of its rim): a SLAM map's unknown exterior is
+  // the largest "free" region otherwise, and its goals were the corners of
+  // the bounding box, sometimes occupied pixels; the disc test keeps them
+  // off the 1-2 pixel laser rays that reach out into the unknown.
+  const bool automatic = starts.empty();
+  const auto known_disc = [&](Vec2 p) {
+    if (!cells.known_free(p)) return false;
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4.0;
+      if (!cells.known_free(p + robot_radius * Vec2(std::cos(a), std::sin(a)))) return false;
+    }
+    return true;
+  };
+  const SolidFn unplaceable = [&](Vec2 p) {
+    return (cells.solid && cells.solid(p)) || (automatic && cells.known_free && !known_disc(p));
+  };
+  FreeGrid g(s.walls, robot_radius, res, unplaceable);
   g.checkEdges(&s.walls, robot_radius);
   std::vector<int> comp;
   const int ncomp = g.label(comp);
-  if (!starts.empty()) {
+  s.walkable = cells.known_free;
+  if (!automatic) {
     for (std::size_t i = 0; i < starts.size(); ++i) {
       const std::string which = "agent " + std::to_string(i);
       for (const auto& [p, what] : {std::pair{starts[i], "start"}, std::pair{goals[i], "goal"}}) {
@@ -185,11 +215,14 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   for (std::size_t c = 1; c < size.size(); ++c) {
     if (size[c] > size[largest] || largest == 0) largest = c;
   }
-  std::vector<std::size_t> cells;
+  std::vector<std::size_t> pool;
   for (std::size_t i = 0; i < comp.size(); ++i) {
-    if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) cells.push_back(i);
+    if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) pool.push_back(i);
   }
-  if (cells.size() < 2) return core::makeError("the map has no free space for a robot of radius " + std::to_string(robot_radius) + " m");
+  if (pool.size() < 2) {
+    return core::makeError(std::string("the map has no ") + (cells.known_free ? "known-" : "") +
+                           "free space for a robot of radius " + std::to_string(robot_radius) + " m");
+  }
   // Every start and goal keeps `apart` from every other one: robots standing
   // at their ends must not overlap (a patrol sends them back to their
   // starts). Before, goals were the farthest of 400 samples and clustered
@@ -204,11 +237,11 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   for (int i = 0; i < agents; ++i) {
     bool placed = false;
     for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
-      const Vec2 a = g.centre(cells[rng.below(cells.size())]);
+      const Vec2 a = g.centre(pool[rng.below(pool.size())]);
       if (!clear(a)) continue;
       std::optional<Vec2> best;
       for (int k = 0; k < 400; ++k) {
-        const Vec2 b = g.centre(cells[rng.below(cells.size())]);
+        const Vec2 b = g.centre(pool[rng.below(pool.size())]);
         if (!clear(b) || core::dist(a, b) < apart) continue;
         if (!best || core::dist(a, b) > core::dist(a, *best)) best = b;
       }

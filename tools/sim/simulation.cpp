@@ -37,14 +37,15 @@ Simulation::Simulation(Scenario scenario, const SimConfig& config, const core::C
     for (int attempt = 0; attempt < 1000; ++attempt) {
       ped.pos = Vec2(world_rng_.uniform(bounds.min.x(), bounds.max.x()),
                      world_rng_.uniform(bounds.min.y(), bounds.max.y()));
-      bool ok = scenario_.walls.pointClear(ped.pos, config_.ped_radius + 0.1);
+      bool ok = scenario_.walls.pointClear(ped.pos, config_.ped_radius + 0.1) &&
+                (!scenario_.walkable || scenario_.walkable(ped.pos));
       for (const auto& a : agents_) {
         ok = ok && core::dist(ped.pos, a->pos) > 3.0 && core::dist(ped.pos, a->goal) > 2.0;
       }
       if (ok) break;
     }
     ped.waypoint = ped.pos;
-    nextPedestrianLeg(ped, scenario_.walls, config_, world_rng_);
+    nextPedestrianLeg(ped, scenario_.walls, config_, world_rng_, scenario_.walkable);
     peds_.push_back(ped);
   }
   wall_ms_ += sw.elapsedMicros() / 1000.0;

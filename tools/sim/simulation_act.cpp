@@ -8,13 +8,14 @@
 namespace pecman::sim {
 
 void nextPedestrianLeg(Pedestrian& p, const core::WallMap& walls, const SimConfig& cfg,
-                       core::Rng& rng) {
+                       core::Rng& rng, const SolidFn& walkable) {
   for (int attempt = 0; attempt < 20; ++attempt) {
     const double a = rng.uniform(0.0, 2.0 * M_PI);
     const double d = rng.uniform(1.0, 10.0);
     const Vec2 w = p.pos + d * Vec2(std::cos(a), std::sin(a));
     if (!walls.bounds().contains(w, -cfg.ped_radius)) continue;
     if (!walls.segmentClear(p.pos, w, cfg.ped_radius)) continue;
+    if (walkable && !walkable(w)) continue;
     p.waypoint = w;
     p.speed = rng.uniform(cfg.ped_speed_min, cfg.ped_speed_max);
     return;
@@ -158,7 +159,7 @@ void Simulation::movePedestrians() {
   const core::WallMap& truth = scenario_.walls;
   const double pr = config_.ped_radius;
   for (Pedestrian& p : peds_) {
-    if (core::dist(p.pos, p.waypoint) < 0.2) nextPedestrianLeg(p, truth, config_, world_rng_);
+    if (core::dist(p.pos, p.waypoint) < 0.2) nextPedestrianLeg(p, truth, config_, world_rng_, scenario_.walkable);
     const Vec2 d = p.waypoint - p.pos;
     const double len = d.norm();
     if (len < 1e-9) {

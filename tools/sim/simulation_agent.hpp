@@ -35,9 +35,10 @@ struct Simulation::Agent {
 };
 
 /// Random-waypoint walking: the next leg heads in a random direction for
-/// 1..10 m through free space at a speed drawn from the config's range; if no
-/// free leg is found the pedestrian stands still this time.
+/// 1..10 m through free space at a speed drawn from the config's range, to a
+/// point that is `walkable` if given (Scenario::walkable); if no free leg is
+/// found the pedestrian stands still this time.
 void nextPedestrianLeg(Pedestrian& p, const core::WallMap& walls, const SimConfig& cfg,
-                       core::Rng& rng);
+                       core::Rng& rng, const SolidFn& walkable = {});
 
 }  // namespace pecman::sim

@@ -50,11 +50,12 @@ void refuseOverlaps(const std::vector<core::Vec2>& points, const std::string& na
   }
 }
 
-// A --map's walls, and its occupied cells as solid: the walls are only the
-// outlines of occupied regions, so robots must not be placed inside them.
+// A --map's walls, its occupied cells as solid (the walls are only the
+// outlines of occupied regions, so robots must not be placed inside them) and
+// its known-free cells (automatic starts and goals, pedestrians).
 struct MapWorld {
   core::WallMap walls{core::Box{}};
-  sim::SolidFn solid;
+  sim::MapCells cells;
 };
 
 MapWorld mapWorld(const WorldOptions& w) {
@@ -66,7 +67,7 @@ MapWorld mapWorld(const WorldOptions& w) {
   if (!m) throw CliError(m.error().message);
   for (const std::string& warn : warnings) std::fprintf(stderr, "warning: %s\n", warn.c_str());
   // p in the map frame (no --transform in run)
-  return {std::move(m).value(), sim::occupiedCells(std::move(grid), ep.occupied_above)};
+  return {std::move(m).value(), sim::mapCells(std::move(grid), ep.occupied_above, ep.free_below)};
 }
 
 }  // namespace
@@ -128,7 +129,7 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   }
   core::WallMap walls(core::Box{});
   std::string name;
-  sim::SolidFn solid;
+  sim::MapCells cells;
   if (!w.walls_file.empty()) {
     auto m = core::loadWallsFile(w.walls_file);
     if (!m) throw CliError(m.error().message);
@@ -137,7 +138,7 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   } else {
     MapWorld m = mapWorld(w);
     walls = std::move(m.walls);
-    solid = std::move(m.solid);
+    cells = std::move(m.cells);
     name = w.map_yaml;
   }
   // Start/goal pairs must be connected for the planner: the flood fill uses
@@ -146,7 +147,7 @@ sim::Scenario buildScenario(const WorldOptions& w) {
   // the Intel map: a goal behind a 1.05 m gap passed a radius-only check and
   // the planner could never reach it.
   auto s = sim::scenarioOnWalls(name, std::move(walls), w.agents, w.seed, w.starts, w.goals,
-                                w.config.plannerClearance(), w.iterations, solid);
+                                w.config.plannerClearance(), w.iterations, cells);
   if (!s) throw CliError(s.error().message);
   return std::move(s).value();
 }

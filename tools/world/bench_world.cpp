@@ -25,7 +25,8 @@ struct Bench {
     }
     auto w = world::buildWorld(config);
     if (!w) std::abort();
-    sim.emplace(std::move(w->walls), config.robots, w->starts, w->goals, config.pedestrians, 0.5);
+    sim.emplace(std::move(w->walls), config.robots, w->starts, w->goals, config.pedestrians, 0.5,
+                std::move(w->walkable));
     for (int k = 0; k < 500; ++k) sim->finishStep(0.01);  // let the pedestrians spread
   }
 };

@@ -19,7 +19,7 @@ std::string xy(const core::Vec2& p) {
 
 // Automatic start/goal pairs of the source (may be empty).
 core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls, bool need_auto,
-                                      const sim::SolidFn& solid) {
+                                      const sim::MapCells& cells) {
   const int n = static_cast<int>(c.robots.size());
   const double r = std::max_element(c.robots.begin(), c.robots.end(), [](const auto& a, const auto& b) {
                      return a.radius < b.radius;
@@ -40,15 +40,16 @@ core::Result<sim::Scenario> automatic(const WorldConfig& c, core::WallMap walls,
     return s;
   }
   const double keep = std::max(r, c.world.start_clearance);
-  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, keep, std::nullopt, solid);
+  auto s = sim::scenarioOnWalls(name, std::move(walls), n, c.world.seed, {}, {}, keep, std::nullopt, cells);
   if (!s) return core::makeError(c.source + ": automatic robot starts on " + name + ": " + s.error().message);
   return s;
 }
 
 // The walls of world.walls / world.map; for a map also its occupied cells as
-// solid (the walls are only their outlines: no robot starts inside them).
+// solid (the walls are only their outlines: no robot starts inside them) and
+// its known-free cells (automatic starts and pedestrians stay in them).
 core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::string>& warnings,
-                                      sim::SolidFn& solid) {
+                                      sim::MapCells& cells) {
   if (!c.world.walls_file.empty()) {
     auto m = core::loadWallsFile(c.world.walls_file);
     if (!m) return core::makeError(c.source + ": world.walls: " + m.error().message);
@@ -59,7 +60,7 @@ core::Result<core::WallMap> loadWalls(const WorldConfig& c, std::vector<std::str
   core::OccupancyGrid grid;
   auto m = mapping::loadMapAsWalls(c.world.map_yaml, ep, 1.0, &warnings, &grid);
   if (!m) return core::makeError(c.source + ": world.map: " + m.error().message);
-  solid = sim::occupiedCells(std::move(grid), ep.occupied_above);
+  cells = sim::mapCells(std::move(grid), ep.occupied_above, ep.free_below);
   return m;
 }
 
@@ -93,18 +94,19 @@ core::Result<BuiltWorld> buildWorld(const WorldConfig& c) {
   const bool need_auto = std::any_of(c.robots.begin(), c.robots.end(), [](const auto& r) { return !r.start; });
   core::WallMap walls{core::Box{}};
   std::vector<std::string> warnings;
-  sim::SolidFn solid;
+  sim::MapCells cells;
   if (c.world.scenario.empty()) {
-    auto m = loadWalls(c, warnings, solid);
+    auto m = loadWalls(c, warnings, cells);
     if (!m) return m.error();
     walls = std::move(m).value();
   }
-  auto s = automatic(c, std::move(walls), need_auto, solid);
+  auto s = automatic(c, std::move(walls), need_auto, cells);
   if (!s) return s.error();
   BuiltWorld w;
   w.warnings = std::move(warnings);
   w.name = s->name;
   w.walls = std::move(s->walls);
+  w.walkable = cells.known_free;
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     const RobotParams& r = c.robots[i];
     std::optional<core::Vec2> goal = r.goal;
@@ -124,7 +126,7 @@ core::Result<BuiltWorld> buildWorld(const WorldConfig& c) {
     w.starts.push_back(start);
     w.goals.push_back(goal);
   }
-  if (auto ok = checkStarts(c, w, solid); !ok) return ok.error();
+  if (auto ok = checkStarts(c, w, cells.solid); !ok) return ok.error();
   return w;
 }
 

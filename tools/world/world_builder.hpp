@@ -17,6 +17,7 @@
 #include "shared/core/pose.hpp"
 #include "shared/core/result.hpp"
 #include "shared/core/wall_map.hpp"
+#include "tools/sim/scenario.hpp"
 #include "tools/world/world_config.hpp"
 
 namespace pecman::world {
@@ -27,6 +28,7 @@ struct BuiltWorld {
   std::vector<core::Pose2> starts;           ///< per robot, world frame
   std::vector<std::optional<core::Vec2>> goals;
   std::vector<std::string> warnings;  ///< e.g. unknown keys of world.map's YAML
+  sim::SolidFn walkable;              ///< world.map's known-free cells (pedestrians); empty otherwise
 };
 
 core::Result<BuiltWorld> buildWorld(const WorldConfig& config);

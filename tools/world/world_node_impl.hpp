@@ -114,7 +114,8 @@ class Node {
  public:
   Node(const WorldConfig& c, BuiltWorld w, const RunOptions& o)
       : c_(c), o_(o), name_(w.name),
-        world_(std::move(w.walls), c.robots, w.starts, w.goals, c.pedestrians, c.world.goal_tolerance),
+        world_(std::move(w.walls), c.robots, w.starts, w.goals, c.pedestrians, c.world.goal_tolerance,
+               std::move(w.walkable)),
         inbox_(c.robots.size()), outbox_(c.robots.size()) {
     core::Rng seeds(c.lidar.seed);
     const double scan_period = 1.0 / c.lidar.rate;

@@ -21,8 +21,8 @@ const char* toString(Contact::Kind k) {
 
 WorldSim::WorldSim(core::WallMap walls, const std::vector<RobotParams>& robots,
                    const std::vector<core::Pose2>& starts, const std::vector<std::optional<Vec2>>& goals,
-                   const PedestrianParams& peds, double goal_tolerance)
-    : walls_(std::move(walls)), rng_(peds.seed), goal_tolerance_(goal_tolerance) {
+                   const PedestrianParams& peds, double goal_tolerance, sim::SolidFn walkable)
+    : walls_(std::move(walls)), walkable_(std::move(walkable)), rng_(peds.seed), goal_tolerance_(goal_tolerance) {
   ped_cfg_.ped_radius = peds.radius;
   ped_cfg_.ped_speed_min = peds.speed_min;
   ped_cfg_.ped_speed_max = peds.speed_max;
@@ -41,14 +41,15 @@ WorldSim::WorldSim(core::WallMap walls, const std::vector<RobotParams>& robots,
     sim::Pedestrian p;
     for (int attempt = 0; attempt < 1000; ++attempt) {
       p.pos = Vec2(rng_.uniform(bounds.min.x(), bounds.max.x()), rng_.uniform(bounds.min.y(), bounds.max.y()));
-      bool ok = bounds.contains(p.pos, -peds.radius) && walls_.pointClear(p.pos, peds.radius + 0.1);
+      bool ok = bounds.contains(p.pos, -peds.radius) && walls_.pointClear(p.pos, peds.radius + 0.1) &&
+                (!walkable_ || walkable_(p.pos));
       for (const RobotBody& r : robots_) {
         ok = ok && core::dist(p.pos, r.pose.position()) > 3.0 && (!r.goal || core::dist(p.pos, *r.goal) > 2.0);
       }
       if (ok) break;
     }
     p.waypoint = p.pos;
-    sim::nextPedestrianLeg(p, walls_, ped_cfg_, rng_);
+    sim::nextPedestrianLeg(p, walls_, ped_cfg_, rng_, walkable_);
     peds_.push_back(p);
   }
   const std::size_t n = robots_.size();
@@ -85,7 +86,7 @@ void WorldSim::moveRobot(std::size_t i, double ds, double dtheta) {
 void WorldSim::walkPedestrians(double dt) {
   const double pr = ped_cfg_.ped_radius;
   for (sim::Pedestrian& p : peds_) {
-    if (core::dist(p.pos, p.waypoint) < 0.2) sim::nextPedestrianLeg(p, walls_, ped_cfg_, rng_);
+    if (core::dist(p.pos, p.waypoint) < 0.2) sim::nextPedestrianLeg(p, walls_, ped_cfg_, rng_, walkable_);
     const Vec2 d = p.waypoint - p.pos;
     const double len = d.norm();
     if (len < 1e-9) {

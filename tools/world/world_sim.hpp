@@ -77,10 +77,11 @@ struct RobotBody {
 class WorldSim {
  public:
   /// starts[i] and goals[i] for robots[i]; the poses must be valid (the
-  /// builder checks them against the walls).
+  /// builder checks them against the walls). Pedestrians stay where
+  /// `walkable` holds, if given (BuiltWorld::walkable: a map's known-free cells).
   WorldSim(core::WallMap walls, const std::vector<RobotParams>& robots, const std::vector<core::Pose2>& starts,
            const std::vector<std::optional<core::Vec2>>& goals, const PedestrianParams& peds,
-           double goal_tolerance);
+           double goal_tolerance, sim::SolidFn walkable = {});
 
   /// Moves robot i by ds [m] along an arc turning dtheta [rad] (body frame),
   /// subject to the wall rule. Call at most once per robot per step.
@@ -106,6 +107,7 @@ class WorldSim {
   void countContacts();
 
   core::WallMap walls_;
+  sim::SolidFn walkable_;
   std::vector<RobotBody> robots_;
   std::vector<sim::Pedestrian> peds_;
   sim::SimConfig ped_cfg_;        // pedestrian radius and speeds, as pecman-sim reads them

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tools/sim/scenario.hpp"
+#include "tools/sim/simulation.hpp"
 
 namespace pecman::sim {
 namespace {
@@ -73,6 +74,77 @@ TEST(ScenarioOnWalls, AutomaticStartsAndGoalsAreApart) {
   ASSERT_FALSE(crowded);
   EXPECT_NE(crowded.error().message.find("does not hold 8 start/goal pairs"), std::string::npos)
       << crowded.error().message;
+}
+
+// A SLAM-like map, 30 x 30 m at 0.1 m/cell: unknown everywhere except a
+// known-free 10 x 10 m building at [10, 20]^2 (outlined by its four walls) and
+// an occupied band 1 m wide along the grid's border.
+struct SlamLikeMap {
+  core::OccupancyGrid grid;
+  core::WallMap walls{core::Box{core::Vec2(0, 0), core::Vec2(30, 30)}};
+  static bool inside(core::Vec2 p) { return p.x() > 10 && p.x() < 20 && p.y() > 10 && p.y() < 20; }
+  explicit SlamLikeMap(bool with_building = true) {
+    grid.width = grid.height = 300;
+    grid.resolution = 0.1;
+    grid.data.assign(300 * 300, -1);
+    for (std::uint32_t y = 0; y < 300; ++y) {
+      for (std::uint32_t x = 0; x < 300; ++x) {
+        const core::Vec2 c((x + 0.5) * 0.1, (y + 0.5) * 0.1);
+        std::int8_t& v = grid.data[y * 300 + x];
+        if (x < 10 || y < 10 || x >= 290 || y >= 290) v = 100;
+        if (with_building && inside(c)) v = 0;
+      }
+    }
+    const core::Vec2 a(10, 10), b(20, 10), c(20, 20), d(10, 20);
+    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, d}, std::pair{d, a}}) {
+      EXPECT_TRUE(walls.addWall({p, q}));
+    }
+  }
+  MapCells cells() const { return mapCells(grid, 65.0, 19.6); }
+};
+
+// Automatic pairs on a real map lie in its known-free cells: before, the
+// flood fill saw only walls, so the unknown exterior (8 times the building)
+// was the largest free region and goals landed in the bounding box's
+// corners, here occupied. Pedestrians walk only on known-free cells too.
+TEST(ScenarioOnWalls, AutomaticPairsAndPedestriansStayInTheKnownFreeBuilding) {
+  const SlamLikeMap map;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    auto s = scenarioOnWalls("slam", map.walls, 4, seed, {}, {}, 0.55, std::nullopt, map.cells());
+    ASSERT_TRUE(s) << s.error().message;
+    ASSERT_EQ(s->starts.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_TRUE(SlamLikeMap::inside(s->starts[i])) << "seed " << seed << " start " << i;
+      EXPECT_TRUE(SlamLikeMap::inside(s->goals[i])) << "seed " << seed << " goal " << i;
+      EXPECT_GE(s->walls.nearestWallDistance(s->starts[i]), 0.55);
+      EXPECT_GE(s->walls.nearestWallDistance(s->goals[i]), 0.55);
+    }
+    ASSERT_TRUE(s->walkable);
+    SimConfig cfg;
+    cfg.pedestrians = 20;
+    cfg.seed = seed;
+    Simulation sim(std::move(s).value(), cfg);
+    for (int step = 0; step < 100 && sim.step(); ++step) {
+      for (const Pedestrian& p : sim.pedestrians()) {
+        ASSERT_TRUE(SlamLikeMap::inside(p.pos)) << "seed " << seed << " step " << step << ": pedestrian at ("
+                                                << p.pos.x() << ", " << p.pos.y() << ")";
+      }
+    }
+  }
+  // Given pairs may lie anywhere clear of walls and solid (a user's choice).
+  auto given = scenarioOnWalls("slam", map.walls, 1, 1, {core::Vec2(5, 5)}, {core::Vec2(25, 25)}, 0.55,
+                               std::nullopt, map.cells());
+  EXPECT_TRUE(given) << given.error().message;
+  auto solid = scenarioOnWalls("slam", map.walls, 1, 1, {core::Vec2(0.5, 5)}, {core::Vec2(25, 25)}, 0.55,
+                               std::nullopt, map.cells());
+  EXPECT_FALSE(solid);
+}
+
+TEST(ScenarioOnWalls, AMapWithoutKnownFreeSpaceIsAClearError) {
+  const SlamLikeMap map(false);
+  auto s = scenarioOnWalls("slam", map.walls, 2, 1, {}, {}, 0.55, std::nullopt, map.cells());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("no known-free space"), std::string::npos) << s.error().message;
 }
 
 TEST(ScenarioTest, SameSeedSameWorldOtherSeedOtherWorld) {

@@ -117,7 +117,7 @@ TEST_F(WorldOptionsTest, NoRobotIsPlacedInsideTheSolidOfAMap) {
     buildScenario(w);
     ADD_FAILURE() << "robots were placed in an all-occupied map";
   } catch (const CliError& e) {
-    EXPECT_NE(std::string(e.what()).find("no free space"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("free space for a robot"), std::string::npos) << e.what();
   }
   w.map_yaml = writeMap(10, 50);  // a free 4 x 4 m room in the solid
   const sim::Scenario s = buildScenario(w);

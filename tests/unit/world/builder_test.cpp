@@ -118,9 +118,11 @@ TEST(WorldBuilder, OverlappingStartsAndOutsideStartsAreErrors) {
       << w.error().message;
 }
 
-// A 100 x 100-cell map at 0.1 m (10 x 10 m), occupied except the square of cells
-// [free_from, free_to)^2 (walls are the outlines of the occupied region).
-std::string writeSolidMap(const std::string& name, int free_from, int free_to) {
+// A 100 x 100-cell map at 0.1 m (10 x 10 m): the square of cells
+// [free_from, free_to)^2 free, a ring one cell wide around it occupied, the
+// rest `outside` (a PGM value: 0 occupied, 128 unknown). With everything
+// else occupied the walls are the outlines of the occupied region.
+std::string writeSolidMap(const std::string& name, int free_from, int free_to, int outside = 0) {
   const std::string dir = ::testing::TempDir();
   {
     std::ofstream pgm(dir + "/" + name + ".pgm", std::ios::binary);
@@ -128,8 +130,8 @@ std::string writeSolidMap(const std::string& name, int free_from, int free_to) {
     for (int y = 0; y < 100; ++y) {
       for (int x = 0; x < 100; ++x) {
         const int row = 99 - y;  // PGM rows run top-down, map y bottom-up
-        const bool free = x >= free_from && x < free_to && row >= free_from && row < free_to;
-        pgm.put(static_cast<char>(free ? 254 : 0));
+        const auto in = [&](int lo, int hi) { return x >= lo && x < hi && row >= lo && row < hi; };
+        pgm.put(static_cast<char>(in(free_from, free_to) ? 254 : in(free_from - 1, free_to + 1) ? 0 : outside));
       }
     }
   }
@@ -166,6 +168,31 @@ TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
   ASSERT_FALSE(inside.ok());
   EXPECT_NE(inside.error().message.find("robots[0].start"), std::string::npos) << inside.error().message;
   EXPECT_NE(inside.error().message.find("occupied cell"), std::string::npos) << inside.error().message;
+}
+
+// A SLAM map's unknown exterior is no place for automatic starts or
+// pedestrians: before, it was the largest free region (84 of 100 m^2 here).
+TEST(WorldBuilder, AutomaticStartsAndPedestriansStayInAMapsKnownFreeCells) {
+  WorldConfig c;
+  c.source = "test.yaml";
+  for (int i = 1; i <= 2; ++i) {
+    RobotParams r;
+    r.name = "robot" + std::to_string(i);
+    c.robots.push_back(r);
+  }
+  c.world.map_yaml = writeSolidMap("unknown_around", 10, 50, 128);  // a free 4 x 4 m room in unknown
+  const auto w = buildWorld(c);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  for (const core::Pose2& p : w->starts) {
+    EXPECT_GT(p.x, 1.0);
+    EXPECT_LT(p.x, 5.0);
+    EXPECT_GT(p.y, 1.0);
+    EXPECT_LT(p.y, 5.0);
+  }
+  ASSERT_TRUE(w->walkable);
+  EXPECT_TRUE(w->walkable(core::Vec2(3, 3)));
+  EXPECT_FALSE(w->walkable(core::Vec2(8, 8)));  // unknown
+  EXPECT_FALSE(w->walkable(core::Vec2(0.95, 3)));  // the occupied ring
 }
 
 TEST(WorldBuilder, MissingWallsFileIsAnErrorNamingTheKey) {

@@ -155,6 +155,22 @@ TEST(WorldSim, PedestriansWalkClearOfWallsDeterministically) {
   for (const auto& p : start) EXPECT_GT(core::dist(p.pos, Vec2(2.0, 2.0)), 3.0);
 }
 
+// On a map, pedestrians spawn and walk only where BuiltWorld::walkable says
+// (its known-free cells); here the half x > 6 (a convex region, so each leg
+// stays in it too).
+TEST(WorldSim, PedestriansStayWhereTheMapIsWalkable) {
+  Fixture f;
+  f.peds.count = 20;
+  f.peds.seed = 5;
+  f.add("robot1", core::Pose2{2.0, 2.0, 0.0});
+  WorldSim w(room(true), f.robots, f.starts, f.goals, f.peds, 0.5, [](Vec2 p) { return p.x() > 6.0; });
+  ASSERT_EQ(w.pedestrians().size(), 20u);
+  for (int k = 0; k < 2000; ++k) {
+    for (const auto& p : w.pedestrians()) ASSERT_GT(p.pos.x(), 6.0) << "step " << k;
+    w.finishStep(0.01);
+  }
+}
+
 TEST(WorldSim, PedestrianContactIsCountedOnce) {
   Fixture f;
   f.peds.count = 1;
