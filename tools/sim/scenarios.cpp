@@ -67,12 +67,14 @@ struct FreeGrid {
   Vec2 centre(int x, int y) const { return Vec2(box.min.x() + (x + 0.5) * res, box.min.y() + (y + 0.5) * res); }
   Vec2 centre(std::size_t i) const { return centre(static_cast<int>(i % nx), static_cast<int>(i / nx)); }
   /// Labels 4-connected free components (0 = blocked); returns the count.
-  int label(std::vector<int>& comp) const {
-    comp.assign(blocked.size(), 0);
+  /// `mask` (default: `blocked`) says which cells are blocked.
+  int label(std::vector<int>& comp, const std::vector<std::uint8_t>* mask = nullptr) const {
+    const std::vector<std::uint8_t>& closed = mask ? *mask : blocked;
+    comp.assign(closed.size(), 0);
     int n = 0;
     std::deque<std::size_t> q;
-    for (std::size_t s = 0; s < blocked.size(); ++s) {
-      if (blocked[s] || comp[s]) continue;
+    for (std::size_t s = 0; s < closed.size(); ++s) {
+      if (closed[s] || comp[s]) continue;
       comp[s] = ++n;
       q.push_back(s);
       while (!q.empty()) {
@@ -84,7 +86,7 @@ struct FreeGrid {
           const int u = x + dx[k], v = y + dy[k];
           if (u < 0 || v < 0 || u >= nx || v >= ny) continue;
           const std::size_t j = index(u, v);
-          if (blocked[j] || comp[j] || !edgeClear(i, j)) continue;
+          if (closed[j] || comp[j] || !edgeClear(i, j)) continue;
           comp[j] = n;
           q.push_back(j);
         }
@@ -110,6 +112,21 @@ struct FreeGrid {
         }
       }
     }
+  }
+  /// True if `to` is reached from `from` with discs of `radius` around
+  /// `parked` blocked as well (robots standing there).
+  bool connectsAround(Vec2 from, Vec2 to, const std::vector<Vec2>& parked, double radius) const {
+    std::vector<std::uint8_t> mask = blocked;
+    for (const Vec2& p : parked) {
+      for (int y = clampY(p.y() - radius); y <= clampY(p.y() + radius); ++y) {
+        for (int x = clampX(p.x() - radius); x <= clampX(p.x() + radius); ++x) {
+          if (core::dist(centre(x, y), p) < radius) mask[index(x, y)] = 1;
+        }
+      }
+    }
+    std::vector<int> comp;
+    label(comp, &mask);
+    return comp[cellOf(from)] != 0 && comp[cellOf(from)] == comp[cellOf(to)];
   }
   bool edgeClear(std::size_t i, std::size_t j) const {
     if (!exact || (!near_blocked[i] && !near_blocked[j])) return true;
@@ -229,33 +246,64 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   // in the far corners: three of 8 goals within 0.5 m of each other, so at
   // most one of those robots could ever arrive.
   const double apart = 2.0 * robot_radius + 0.5;
-  std::vector<Vec2> taken;
+  // Nor may a robot standing at one of its ends cut another's way: on
+  // building_31 (seed 1) a goal in a dead end lay behind another robot's goal
+  // 1.9 m before it, and that robot stood there from its arrival on while
+  // the other had no path for 5,860 steps. Every agent's goal must be
+  // reached from its start with a disc of 2 radii (its body and the passing
+  // robot's clearance) blocked around every other agent's start and goal (a
+  // patrol parks robots at both). A new pair is the farthest candidate goal
+  // that keeps this for itself and every pair placed before it; at most
+  // kChecks candidates per agent are tried (each check floods the grid once
+  // per placed agent).
+  constexpr int kChecks = 60;
+  const double parked = 2.0 * robot_radius;
+  std::vector<Vec2> taken;  // starts[0], goals[0], starts[1], ...
   const auto clear = [&](const Vec2& p) {
     return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
   };
+  // Agent k's ends, and every other end in `taken` plus extra.
+  const auto free_way = [&](std::size_t k, Vec2 from, Vec2 to, std::initializer_list<Vec2> extra) {
+    std::vector<Vec2> others(extra);
+    for (std::size_t e = 0; e < taken.size(); ++e) {
+      if (e / 2 != k) others.push_back(taken[e]);
+    }
+    return g.connectsAround(from, to, others, parked);
+  };
   core::Rng rng(seed ^ 0xA11CE);
   for (int i = 0; i < agents; ++i) {
-    bool placed = false;
-    for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
+    const auto self = static_cast<std::size_t>(i);
+    bool placed = false, cut = false;
+    int checks = 0;
+    for (int attempt = 0; attempt < 200 && !placed && checks < kChecks; ++attempt) {
       const Vec2 a = g.centre(pool[rng.below(pool.size())]);
       if (!clear(a)) continue;
-      std::optional<Vec2> best;
+      std::vector<Vec2> candidates;
       for (int k = 0; k < 400; ++k) {
         const Vec2 b = g.centre(pool[rng.below(pool.size())]);
-        if (!clear(b) || core::dist(a, b) < apart) continue;
-        if (!best || core::dist(a, b) > core::dist(a, *best)) best = b;
+        if (clear(b) && core::dist(a, b) >= apart) candidates.push_back(b);
       }
-      if (!best) continue;
-      s.starts.push_back(a);
-      s.goals.push_back(*best);
-      taken.push_back(a);
-      taken.push_back(*best);
-      placed = true;
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [&](const Vec2& u, const Vec2& v) { return core::dist(a, u) > core::dist(a, v); });
+      for (std::size_t c = 0; c < candidates.size() && c < 3 && checks < kChecks && !placed; ++c, ++checks) {
+        const Vec2 b = candidates[c];
+        bool ok = free_way(self, a, b, {});
+        for (std::size_t j = 0; j < self && ok; ++j) ok = free_way(j, s.starts[j], s.goals[j], {a, b});
+        if (!ok) {
+          cut = true;
+          continue;
+        }
+        s.starts.push_back(a);
+        s.goals.push_back(b);
+        taken.insert(taken.end(), {a, b});
+        placed = true;
+      }
     }
     if (!placed) {
       return core::makeError("the map's free space does not hold " + std::to_string(agents) +
-                             " start/goal pairs " + std::to_string(apart) + " m apart (placed " +
-                             std::to_string(i) + ")");
+                             " start/goal pairs " + std::to_string(apart) + " m apart" +
+                             (cut ? " where no robot standing at its start or goal cuts another's way" : "") +
+                             " (placed " + std::to_string(i) + ")");
     }
   }
   return s;

@@ -140,6 +140,29 @@ TEST(ScenarioOnWalls, AutomaticPairsAndPedestriansStayInTheKnownFreeBuilding) {
   EXPECT_FALSE(solid);
 }
 
+// No robot standing at its start or goal may cut another's way (on
+// building_31 a goal lay in a dead end behind another robot's goal, which
+// stood there for the rest of the run). In a 1.8 m corridor a standing robot
+// closes the way, so two agents fit only if neither has an end of the other
+// between its start and its goal; the farthest-goal draw never gives that,
+// and the picker says so instead of handing out a deadlock. One agent fits.
+TEST(ScenarioOnWalls, NoRobotAtItsEndsCutsAnothersWay) {
+  core::WallMap corridor(core::Box{core::Vec2(0, 0), core::Vec2(30, 1.8)});
+  ASSERT_TRUE(corridor.addWall({core::Vec2(0, 0), core::Vec2(30, 0)}));
+  ASSERT_TRUE(corridor.addWall({core::Vec2(0, 1.8), core::Vec2(30, 1.8)}));
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    auto two = scenarioOnWalls("corridor", corridor, 2, seed, {}, {}, 0.5);
+    if (two) {  // only with disjoint stretches
+      const auto lo = [&](int i) { return std::min(two->starts[i].x(), two->goals[i].x()); };
+      const auto hi = [&](int i) { return std::max(two->starts[i].x(), two->goals[i].x()); };
+      EXPECT_TRUE(hi(0) < lo(1) || hi(1) < lo(0)) << "seed " << seed << ": agent stretches overlap";
+    } else {
+      EXPECT_NE(two.error().message.find("cuts another's way"), std::string::npos) << two.error().message;
+    }
+    EXPECT_TRUE(scenarioOnWalls("corridor", corridor, 1, seed, {}, {}, 0.5));
+  }
+}
+
 TEST(ScenarioOnWalls, AMapWithoutKnownFreeSpaceIsAClearError) {
   const SlamLikeMap map(false);
   auto s = scenarioOnWalls("slam", map.walls, 2, 1, {}, {}, 0.55, std::nullopt, map.cells());
