@@ -6,6 +6,7 @@
 
 #include "central/mapping/grid_walls.hpp"
 #include "central/mapping/map_loader.hpp"
+#include "shared/core/progress_watch.hpp"
 #include "shared/core/walls_io.hpp"
 #include "tools/sim/cli_args.hpp"
 #include "tools/sim/commands.hpp"
@@ -100,9 +101,16 @@ int cmdRun(int argc, char** argv) {
     std::fprintf(stderr, "pecman-sim run: cannot write %s/summary.json\n", out.c_str());
     return 1;
   }
-  std::printf("%s: %s in %.1f s (team), rebuilds %d, replans %d, wall collisions %d -> %s/\n",
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    const sim::AgentResult& ar = r.agents[i];
+    if (ar.stuck_episodes > 0) {
+      std::printf("agent %zu: stuck %d time(s), %.1f s in all (no progress towards its goal for %.0f s)%s\n", i,
+                  ar.stuck_episodes, ar.stuck_s, core::ProgressParams{}.window_s, ar.reached ? "; arrived" : "");
+    }
+  }
+  std::printf("%s: %s in %.1f s (team), rebuilds %d, replans %d, wall collisions %d, stuck agents %d -> %s/\n",
               r.scenario.c_str(), r.success ? "all agents reached their goals" : "NOT all agents arrived",
-              r.team_time_s, r.rebuilds, r.replans, r.collisions, out.c_str());
+              r.team_time_s, r.rebuilds, r.replans, r.collisions, r.stuck_agents, out.c_str());
   return r.success ? 0 : 1;
 }
 

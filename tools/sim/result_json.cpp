@@ -29,7 +29,9 @@ nlohmann::json toJson(const TrialResult& r, bool timing) {
                       {"robot_contacts", a.robot_contacts},
                       {"walls_discovered", a.walls_discovered},
                       {"walls_received", a.walls_received},
-                      {"stopped_steps", a.stopped_steps}});
+                      {"stopped_steps", a.stopped_steps},
+                      {"stuck_episodes", a.stuck_episodes},
+                      {"stuck_s", a.stuck_s}});
     if (r.faults) {
       agents.back()["faults"] = {{"shares_offered", a.faults.shares_offered},
                                  {"shares_dropped", a.faults.shares_dropped},
@@ -48,6 +50,7 @@ nlohmann::json toJson(const TrialResult& r, bool timing) {
   j["robot_collisions"] = r.robot_collisions;
   j["ped_contacts"] = r.ped_contacts;
   j["robot_contacts"] = r.robot_contacts;
+  j["stuck_agents"] = r.stuck_agents;
   j["steps"] = r.steps;
   j["wall_ms"] = timing ? r.wall_ms : 0.0;
   j["agents"] = agents;

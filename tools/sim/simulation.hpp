@@ -73,6 +73,8 @@ struct AgentResult {
   int walls_discovered = 0;      ///< wall portions found by its own LiDAR
   int walls_received = 0;        ///< wall portions received from teammates
   int stopped_steps = 0;         ///< steps without a valid path
+  int stuck_episodes = 0;        ///< times it made no progress for 30 s (core::ProgressWatch)
+  double stuck_s = 0.0;          ///< time in those episodes, from each one's last progress [s]
   AgentFaultStats faults;        ///< what fault injection did to this agent
 };
 
@@ -92,6 +94,7 @@ struct TrialResult {
   int robot_collisions = 0;      ///< contact steps summed over the agents (both of a pair)
   int ped_contacts = 0;          ///< onsets, summed over the agents
   int robot_contacts = 0;        ///< onsets, one per pair and touch
+  int stuck_agents = 0;          ///< agents with at least one stuck episode
   int steps = 0;
   double wall_ms = 0.0;          ///< wall-clock time of the trial
   bool faults = false;           ///< fault injection was on (summary.json gets the counters)

@@ -122,6 +122,9 @@ void Simulation::move() {
       a.done = true;
       a.res.reached = true;
       a.res.time_s = time_ + dt;
+      a.progress.idle(time_ + dt);
+    } else if (a.progress.update(time_ + dt, a.pos, a.goal) == core::ProgressWatch::Event::kStuck) {
+      ++a.res.stuck_episodes;  // reported, not acted on (the planner's own no-path rebuild stays)
     }
   }
   // Contacts (robots stay physically present at their goals): steps in
@@ -197,6 +200,8 @@ TrialResult Simulation::result() const {
     a.static_repairs = c.static_repairs;
     a.static_skipped = c.static_skipped;
     a.replan_ms = c.replan_micros / 1000.0;
+    a.stuck_s = ap->progress.stuckTime(time_);
+    r.stuck_agents += a.stuck_episodes > 0 ? 1 : 0;
     if (!a.reached) a.time_s = time_;
     r.success = r.success && a.reached;
     r.team_time_s = std::max(r.team_time_s, a.time_s);

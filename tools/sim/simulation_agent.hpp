@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "shared/core/progress_watch.hpp"
 #include "tools/sim/known_walls.hpp"
 #include "tools/sim/simulation.hpp"
 
@@ -31,6 +32,7 @@ struct Simulation::Agent {
   std::vector<Vec2> path;                        // current path points
   core::CoordCommand cmd;
   AgentResult res;
+  core::ProgressWatch progress;                  // stuck episodes (res.stuck_*)
   bool done = false;
 };
 

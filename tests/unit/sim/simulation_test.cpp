@@ -128,6 +128,33 @@ TEST(SimulationTest, ContactsCountOnsetsBesideContactSteps) {
   EXPECT_EQ(j.at("agents").at(0).at("ped_contacts").get<int>(), r.agents[0].ped_contacts);
 }
 
+// A robot without progress is reported stuck (issue 20 item 3), here the
+// case the picker now avoids: on building_31, agent 1 arrives at its goal in
+// the dead end 1.9 m before agent 0's goal and stands there; agent 0 (held
+// up by pedestrians on the way, seed 1) has no way past. It is stuck once,
+// from its last progress to the end; the agent that arrived never was.
+TEST(SimulationTest, ARobotWithoutProgressIsReportedStuck) {
+  tools::WorldOptions w;
+  w.map_yaml = std::string(PECMAN_SOURCE_DIR) + "/tests/data/maps/building_31.yaml";
+  w.starts = {core::Vec2(-1.55, -4.85), core::Vec2(-3.25, 4.95)};
+  w.goals = {core::Vec2(-18.95, 17.15), core::Vec2(-17.05, 17.35)};
+  w.agents = 2;
+  w.config.time_limit = 120.0;
+  Simulation sim(tools::buildScenario(w), w.config);
+  const TrialResult r = sim.run();
+  ASSERT_EQ(r.agents.size(), 2u);
+  EXPECT_TRUE(r.agents[1].reached);
+  EXPECT_EQ(r.agents[1].stuck_episodes, 0);
+  ASSERT_FALSE(r.agents[0].reached) << "agent 0 got past the parked robot: the case this test relies on is gone";
+  EXPECT_EQ(r.agents[0].stuck_episodes, 1);
+  EXPECT_GT(r.agents[0].stuck_s, 60.0);
+  EXPECT_LE(r.agents[0].stuck_s, 120.0);
+  EXPECT_EQ(r.stuck_agents, 1);
+  const auto j = toJson(r, false);
+  EXPECT_EQ(j.at("stuck_agents").get<int>(), 1);
+  EXPECT_EQ(j.at("agents").at(0).at("stuck_episodes").get<int>(), 1);
+}
+
 TEST(SimulationTest, KingLayerOffStillRunsTheLoop) {
   const TrialResult r = runTrial("office", 2, true, planner::Strategy::kLazyEager, false);
   EXPECT_EQ(r.collisions, 0);
