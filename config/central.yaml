@@ -48,6 +48,7 @@ rates:
 timeouts:
   pose_lost_s: 1.0        # no /<robot>/tracked_pose for this long: robot lost
   lost_obstacle_s: 10.0   # a lost robot stays an obstacle at its last pose this long
+  stuck_s: 30.0           # no progress to its goal this long (0.5 m nearer or 2 m moved): "stuck" logged
 
 ingest:                   # occupancy grid -> walls (central/mapping ExtractParams)
   tolerance: 0.0          # 0 = 1.5 cells

@@ -173,9 +173,10 @@ Result<void> readScalars(const Reader& root, FleetConfig& c) {
   }
   if (root.has("timeouts")) {
     const Reader r = root.child("timeouts");
-    if (auto k = r.expectKeys({"pose_lost_s", "lost_obstacle_s"}); !k) return k;
+    if (auto k = r.expectKeys({"pose_lost_s", "lost_obstacle_s", "stuck_s"}); !k) return k;
     if (auto e = firstError({r.number("pose_lost_s", c.timeouts.pose_lost_s),
-                             r.number("lost_obstacle_s", c.timeouts.lost_obstacle_s)});
+                             r.number("lost_obstacle_s", c.timeouts.lost_obstacle_s),
+                             r.number("stuck_s", c.timeouts.stuck_s)});
         !e) {
       return e;
     }
@@ -360,7 +361,8 @@ Result<void> validate(const FleetConfig& c) {
                            positive(c.rates.control_hz, "rates.control_hz"),
                            positive(c.rates.heartbeat_hz, "rates.heartbeat_hz"),
                            positive(c.rates.plan_republish_s, "rates.plan_republish_s"),
-                           positive(c.timeouts.pose_lost_s, "timeouts.pose_lost_s")});
+                           positive(c.timeouts.pose_lost_s, "timeouts.pose_lost_s"),
+                           positive(c.timeouts.stuck_s, "timeouts.stuck_s")});
       !e) {
     return e;
   }

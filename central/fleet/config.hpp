@@ -46,6 +46,9 @@ struct TimeoutsConfig {
   /// A lost robot stays a (still) obstacle at its last pose this long, then
   /// it is dropped, so a dead robot does not block the others forever.
   double lost_obstacle_s = 10.0;
+  /// A robot with a goal that comes neither 0.5 m nearer nor moves 2 m for
+  /// this long is stuck: logged and counted (core::ProgressWatch).
+  double stuck_s = 30.0;
 };
 
 struct IngestConfig {

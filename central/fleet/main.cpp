@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
                    std::to_string(st.quantile(0.5) / 1000.0) + " ms, p99 " + std::to_string(st.quantile(0.99) / 1000.0) +
                    " ms, missed slots " + std::to_string(st.dropped()) + "; plans " +
                    std::to_string(c.plans_published.load()) + ", deltas " + std::to_string(c.deltas.load()) +
-                   ", rejected samples " + std::to_string(c.rejected.load()));
+                   ", rejected samples " + std::to_string(c.rejected.load()) + ", stuck episodes " +
+                   std::to_string(c.stuck_episodes.load()));
   fleet::log::info((*server)->deltaLogSummary() + "; heap trims " + std::to_string(c.heap_trims.load()) +
                    " (longest " + std::to_string(c.heap_trim_max_us.load()) + " us)");
   server->reset();

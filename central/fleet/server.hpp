@@ -53,6 +53,7 @@ struct ServerCounters {
   std::atomic<std::uint64_t> coord_published{0};
   std::atomic<std::uint64_t> heartbeats{0};
   std::atomic<std::uint64_t> goal_errors{0};
+  std::atomic<std::uint64_t> stuck_episodes{0};    ///< robots without progress for 30 s (core::ProgressWatch)
   std::atomic<std::uint64_t> heap_trims{0};        ///< malloc_trim calls (heartbeat thread)
   std::atomic<std::uint64_t> heap_trim_max_us{0};  ///< the longest one [us]
 };
@@ -110,6 +111,8 @@ class FleetServer {
   /// Planner thread, after robot's planner accepted a goal: the goal state
   /// file (--state), if any.
   void saveGoals(std::size_t robot, const core::Vec2& accepted);
+  /// Stuck episodes of p's robot (core::ProgressWatch): logged and counted.
+  void watchProgress(Planning& p, const RobotSnapshot& self, bool at_goal, double now);
   void publishPlan(Planning& p, bool changed, double now);
   void publishTree(Planning& p);
   void coordStep(CoordLoop& loop, double now);

@@ -7,6 +7,7 @@
 #include "central/fleet/log.hpp"
 #include "central/fleet/robot_planner.hpp"
 #include "central/fleet/server.hpp"
+#include "shared/core/progress_watch.hpp"
 #include "shared/msg/types.hpp"
 
 namespace pecman::fleet {
@@ -57,6 +58,7 @@ struct FleetServer::Planning {
   std::vector<planner::Obstacle> obstacles;
   std::vector<core::Vec2> robot_frame_path;
   std::vector<core::Segment> edges;
+  core::ProgressWatch progress;  // stuck episodes, logged
 };
 
 }  // namespace pecman::fleet

@@ -35,6 +35,9 @@ void FleetServer::runPlanner(const ThreadSpec& spec, std::size_t worker) {
   for (std::size_t k = 0; k < spec.robots.size(); ++k) {
     const int i = spec.robots[k];
     robots[k].robot = i;
+    core::ProgressParams pp;
+    pp.window_s = config_.timeouts.stuck_s;
+    robots[k].progress = core::ProgressWatch(pp);
     core::Rng seeder(config_.seed);
     robots[k].planner = std::make_unique<RobotPlanner>(config_, i, log_, seeder.split(static_cast<std::uint64_t>(i)).next(),
                                                        &core::steadyClock());
@@ -130,11 +133,51 @@ void FleetServer::planRobot(Planning& p, double t) {
   }
   if (!rep.planned) return;
   const bool at_goal = p.planner->atGoal(self.pose.position());
+  watchProgress(p, self, at_goal, t);
   state_.setPath(i, p.planner->path(), at_goal, p.planner->goal());
   publishPlan(p, rep.path_changed, t);
   if (config_.rates.markers_hz > 0.0 && t - p.last_markers >= 1.0 / config_.rates.markers_hz) {
     p.last_markers = t;
     publishTree(p);
+  }
+}
+
+namespace {
+
+const char* modeName(core::CoordMode m) {
+  switch (m) {
+    case core::CoordMode::kFollow: return "follow";
+    case core::CoordMode::kKing: return "King";
+    case core::CoordMode::kFlee: return "flee";
+    case core::CoordMode::kPushed: return "pushed";
+    case core::CoordMode::kHold: return "hold";
+  }
+  return "?";
+}
+
+std::string xy(core::Vec2 p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "(%.2f, %.2f)", p.x(), p.y());
+  return b;
+}
+
+}  // namespace
+
+void FleetServer::watchProgress(Planning& p, const RobotSnapshot& self, bool at_goal, double t) {
+  const std::string& name = config_.robots[static_cast<std::size_t>(p.robot)].name;
+  const auto goal = p.planner->goal();
+  const bool watching = goal && !at_goal && p.liveness == Liveness::kAlive;
+  const auto e = watching ? p.progress.update(t, self.pose.position(), *goal) : p.progress.idle(t);
+  if (e == core::ProgressWatch::Event::kStuck) {
+    counters_.stuck_episodes.fetch_add(1, std::memory_order_relaxed);
+    const std::size_t poses = p.planner->path().size();
+    log::warn(name + ": stuck: no progress towards its goal " + xy(*goal) + " for " +
+              std::to_string(static_cast<int>(p.progress.sinceProgress(t))) + " s, at " + xy(self.pose.position()) +
+              "; " + (poses == 0 ? std::string("no path") : "a plan of " + std::to_string(poses) + " poses") +
+              "; coordination " + (self.coord_valid ? modeName(self.coord.mode) : "none"));
+  } else if (e == core::ProgressWatch::Event::kEnded) {
+    log::info(name + ": no longer stuck after " + std::to_string(static_cast<int>(p.progress.lastEpisode())) + " s (" +
+              (!watching ? (at_goal ? "at its goal" : "no goal or no pose") : "moving towards its goal") + ")");
   }
 }
 

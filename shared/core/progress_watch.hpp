@@ -63,6 +63,8 @@ class ProgressWatch {
   double stuckTime(double t) const { return stuck_time_ + (stuck_ ? t - ref_.t : 0.0); }
   /// The longest episode up to `t` [s].
   double longest(double t) const { return std::max(longest_, stuck_ ? t - ref_.t : 0.0); }
+  /// The duration of the episode that ended last [s] (0 before any).
+  double lastEpisode() const { return last_; }
   const ProgressParams& params() const { return p_; }
 
  private:
@@ -78,6 +80,7 @@ class ProgressWatch {
     const double d = t - ref_.t;
     stuck_time_ += d;
     longest_ = std::max(longest_, d);
+    last_ = d;
     return Event::kEnded;
   }
 
@@ -88,6 +91,7 @@ class ProgressWatch {
   int episodes_ = 0;
   double stuck_time_ = 0.0;
   double longest_ = 0.0;
+  double last_ = 0.0;
 };
 
 }  // namespace pecman::core

@@ -205,5 +205,33 @@ TEST(FleetGoals, ARestartedCentralResumesTheAcceptedGoal) {
 }
 TEST(FleetGoals, ThreeRobotsReachTheirGoalsIndependent) { runFleet("independent"); }
 
+// A robot that makes no progress towards its goal is reported stuck
+// (issue 20 item 3): here the fake robot never moves (speed 0) although it
+// has a plan; with timeouts.stuck_s 1.5 the server logs one episode, names
+// the goal, the position and the plan, and counts it at exit.
+TEST(FleetGoals, ARobotWithoutProgressIsLoggedStuck) {
+  const std::vector<Case> cases = {{{"robot1", core::Pose2{0.0, 0.0, 0.0}, core::Vec2(3, 3)}, core::Vec2(16, 3)}};
+  Bus bus;
+  ASSERT_NO_FATAL_FAILURE(join(bus));
+  FakeWorldOptions wo;
+  wo.speed = 0.0;
+  auto world = FakeWorld::create(*bus.pp, *bus.truth, {cases[0].robot}, wo);
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  (*world)->start();
+  CentralProcess central(configYaml(*bus.domain, cases, "shared") + "timeouts: {stuck_s: 1.5}\n", "info", {}, true);
+  ASSERT_TRUE(central.started());
+  const auto t0 = std::chrono::steady_clock::now();
+  while ((*world)->plan(0).empty() && std::chrono::steady_clock::now() - t0 < 30s) std::this_thread::sleep_for(50ms);
+  ASSERT_FALSE((*world)->plan(0).empty()) << "no plan";
+  std::this_thread::sleep_for(4s);
+  EXPECT_EQ(central.stop(), 0);
+  (*world)->stop();
+  const std::string& out = central.output();
+  const auto first = out.find("robot1: stuck: no progress towards its goal (16.00, 3.00) for 1 s, at (3.00, 3.00); a plan of");
+  EXPECT_NE(first, std::string::npos) << out;
+  EXPECT_EQ(out.find("robot1: stuck:", first + 1), std::string::npos) << "reported more than once";
+  EXPECT_NE(out.find("stuck episodes 1"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace pecman::fleet_testing

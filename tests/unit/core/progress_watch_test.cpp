@@ -21,6 +21,7 @@ TEST(ProgressWatch, StandingStillIsStuckOnceAfterTheWindow) {
   EXPECT_DOUBLE_EQ(w.stuckTime(15.0), 15.0);  // counted from the last progress
   EXPECT_EQ(w.update(16.0, Vec2(1.0, 0), goal), Event::kEnded);  // 1 m nearer
   EXPECT_FALSE(w.stuck());
+  EXPECT_DOUBLE_EQ(w.lastEpisode(), 16.0);
   EXPECT_DOUBLE_EQ(w.stuckTime(30.0), 16.0);
   EXPECT_DOUBLE_EQ(w.longest(30.0), 16.0);
   EXPECT_EQ(w.update(25.9, Vec2(1.0, 0), goal), Event::kNone);

@@ -47,7 +47,7 @@ planning:
   planner: {step: 1.5, iterations: 300, clearance: 0.4, swift_radius: 4}
 robot: {radius: 0.3, max_speed: 2}
 rates: {control_hz: 10, heartbeat_hz: 5, markers_hz: 0, plan_republish_s: 0.2}
-timeouts: {pose_lost_s: 2, lost_obstacle_s: 0}
+timeouts: {pose_lost_s: 2, lost_obstacle_s: 0, stuck_s: 12}
 ingest: {tolerance: 0.1, closing_cells: 1, max_grid_cells: 1000}
 coord: {enabled: false, flee_radius: 3, weights: {distance: -2}}
 threads: {planner_workers: 1, max_threads: 8}
@@ -74,6 +74,7 @@ robots:
   EXPECT_DOUBLE_EQ(c->robot_radius, 0.3);
   EXPECT_DOUBLE_EQ(c->rates.control_hz, 10.0);
   EXPECT_DOUBLE_EQ(c->timeouts.pose_lost_s, 2.0);
+  EXPECT_DOUBLE_EQ(c->timeouts.stuck_s, 12.0);
   EXPECT_EQ(c->ingest.extract.closing_cells, 1);
   EXPECT_EQ(c->ingest.max_grid_cells, 1000u);
   EXPECT_FALSE(c->coord_enabled);
@@ -117,6 +118,7 @@ TEST(FleetConfig, EachErrorNamesTheKey) {
       {"rates: {heartbeat_hz: fast}\nrobots: [{name: r}]\n", "rates.heartbeat_hz"},
       {"rates: {markers_hz: -1}\nrobots: [{name: r}]\n", "rates.markers_hz"},
       {"timeouts: {pose_lost_s: 0}\nrobots: [{name: r}]\n", "timeouts.pose_lost_s"},
+      {"timeouts: {stuck_s: -1}\nrobots: [{name: r}]\n", "timeouts.stuck_s"},
       {"dds: {domain_id: 300}\nrobots: [{name: r}]\n", "dds.domain_id"},
       {"coord: {enabled: maybe}\nrobots: [{name: r}]\n", "coord.enabled"},
       {"coord: {flee_radius: -1}\nrobots: [{name: r}]\n", "coord"},
