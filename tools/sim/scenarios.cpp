@@ -2,6 +2,7 @@
 // the solvability check.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -250,14 +251,18 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   // building_31 (seed 1) a goal in a dead end lay behind another robot's goal
   // 1.9 m before it, and that robot stood there from its arrival on while
   // the other had no path for 5,860 steps. Every agent's goal must be
-  // reached from its start with a disc of 2 radii (its body and the passing
-  // robot's clearance) blocked around every other agent's start and goal (a
-  // patrol parks robots at both). A new pair is the farthest candidate goal
-  // that keeps this for itself and every pair placed before it; at most
-  // kChecks candidates per agent are tried (each check floods the grid once
-  // per placed agent).
-  constexpr int kChecks = 60;
-  const double parked = 2.0 * robot_radius;
+  // reached from its start with a disc blocked around every other agent's
+  // start and goal (its body and the passing robot's clearance; a
+  // patrol parks robots at both); the disc is `apart` (1.6 m for the
+  // simulator's 0.55 m clearance), not the bare 2 radii, so that no path
+  // has to squeeze past a standing robot (gdc-3ne, seed 1: a goal 1.6 m from
+  // another's could be reached only through such a squeeze, and was not). A
+  // new pair is the farthest candidate goal (or, see below, a far one) that
+  // keeps this for itself and every pair placed before it; at most kChecks
+  // candidates per agent are tried (each check floods the grid once per
+  // placed agent).
+  constexpr int kChecks = 200;
+  const double parked = apart;
   std::vector<Vec2> taken;  // starts[0], goals[0], starts[1], ...
   const auto clear = [&](const Vec2& p) {
     return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
@@ -285,8 +290,13 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
       }
       std::stable_sort(candidates.begin(), candidates.end(),
                        [&](const Vec2& u, const Vec2& v) { return core::dist(a, u) > core::dist(a, v); });
-      for (std::size_t c = 0; c < candidates.size() && c < 3 && checks < kChecks && !placed; ++c, ++checks) {
-        const Vec2 b = candidates[c];
+      // The farthest three, then farther than 7/8, 3/4, 2/3 and half of
+      // them: the farthest often share one dead end (a corridor's end).
+      const std::size_t m = candidates.size();
+      const std::size_t order[] = {0, 1, 2, m / 8, m / 4, m / 3, m / 2};
+      for (std::size_t k = 0; k < std::size(order) && checks < kChecks && !placed; ++k, ++checks) {
+        if (order[k] >= m || (k > 0 && order[k] <= order[k - 1])) continue;
+        const Vec2 b = candidates[order[k]];
         bool ok = free_way(self, a, b, {});
         for (std::size_t j = 0; j < self && ok; ++j) ok = free_way(j, s.starts[j], s.goals[j], {a, b});
         if (!ok) {
@@ -300,10 +310,14 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
       }
     }
     if (!placed) {
+      char region[64];
+      std::snprintf(region, sizeof region, "%.1f m^2", static_cast<double>(pool.size()) * res * res);
       return core::makeError("the map's free space does not hold " + std::to_string(agents) +
                              " start/goal pairs " + std::to_string(apart) + " m apart" +
                              (cut ? " where no robot standing at its start or goal cuts another's way" : "") +
-                             " (placed " + std::to_string(i) + ")");
+                             " (placed " + std::to_string(i) + "; the largest connected " +
+                             (cells.known_free ? "known-" : "") + "free region for the clearance " +
+                             std::to_string(robot_radius) + " m has " + region + ")");
     }
   }
   return s;
