@@ -86,6 +86,12 @@ void Simulation::move() {
     }
     const Vec2 old = a.pos;
     Vec2 target = a.pos;
+    // Straight towards p at `speed` at most (flee, pushed).
+    const auto towards = [&](Vec2 p, double speed) {
+      const Vec2 d = p - a.pos;
+      const double len = d.norm();
+      return len <= speed * dt ? p : Vec2(a.pos + d / len * speed * dt);
+    };
     switch (a.cmd.mode) {
       case core::CoordMode::kFollow:
       case core::CoordMode::kKing:
@@ -95,15 +101,13 @@ void Simulation::move() {
           target = faults_->plannerAnswers(i, time_) ? advanceAlong(a.path, v * dt) : lookaheadPoint(a.path, a.pos, v * dt);
         }
         break;
-      case core::CoordMode::kFlee: {
-        const double speed = a.cmd.max_speed > 0.0 ? std::min(a.cmd.max_speed, v) : v;
-        const Vec2 d = a.cmd.target - a.pos;
-        const double len = d.norm();
-        target = len <= speed * dt ? a.cmd.target : Vec2(a.pos + d / len * speed * dt);
+      case core::CoordMode::kFlee:
+        target = towards(a.cmd.target, a.cmd.max_speed > 0.0 ? std::min(a.cmd.max_speed, v) : v);
         break;
-      }
       case core::CoordMode::kPushed:
-        target = a.cmd.target;
+        // A pushed robot drives to its target at its own speed at most (it
+        // was displaced there at once, up to 5 m/s, before issue 20 item 4).
+        target = towards(a.cmd.target, v);
         break;
       case core::CoordMode::kHold:
         break;

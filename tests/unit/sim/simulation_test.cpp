@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tools/sim/corridor_layer.hpp"
 #include "tools/sim/planner_cache.hpp"
 #include "tools/sim/result_json.hpp"
 #include "tools/sim/scenario.hpp"
@@ -153,6 +154,42 @@ TEST(SimulationTest, ARobotWithoutProgressIsReportedStuck) {
   const auto j = toJson(r, false);
   EXPECT_EQ(j.at("stuck_agents").get<int>(), 1);
   EXPECT_EQ(j.at("agents").at(0).at("stuck_episodes").get<int>(), 1);
+}
+
+// A pushed robot drives to its push target at its own speed at most (issue 20
+// item 4: the simulator displaced it at once, up to 5 m/s, and a pushed
+// robot covered 3,000 m in 600 s). A layer that pushes agent 0 to a point
+// 3 m away every step: it arrives after 3 / (2.5 m/s) = 1.2 s, never
+// faster than 2.5 m/s.
+TEST(SimulationTest, APushedRobotMovesAtItsOwnSpeedAtMost) {
+  struct PushLayer : CorridorLayer {
+    core::Vec2 target{0.0, 0.0};
+    void step(double, double, std::span<const AgentView> agents, const core::WallMap&,
+              std::span<core::CoordCommand> out) override {
+      for (std::size_t i = 0; i < agents.size(); ++i) out[i] = core::CoordCommand{core::CoordMode::kHold, agents[i].pos, 0.0, 0};
+      out[0] = core::CoordCommand{core::CoordMode::kPushed, target, 0.0, 1};
+    }
+  };
+  core::WallMap room(core::Box{core::Vec2(0, 0), core::Vec2(20, 20)});
+  auto scenario = scenarioOnWalls("room", room, 2, 1, {core::Vec2(5, 5), core::Vec2(15, 15)},
+                                  {core::Vec2(15, 5), core::Vec2(5, 15)}, 0.55);
+  ASSERT_TRUE(scenario) << scenario.error().message;
+  SimConfig cfg;
+  cfg.pedestrians = 0;
+  cfg.time_limit = 3.0;
+  Simulation sim(std::move(scenario).value(), cfg);
+  PushLayer layer;
+  layer.target = core::Vec2(5, 8);
+  sim.setCorridorLayer(&layer);
+  core::Vec2 last = sim.agentPos(0);
+  double arrived = -1.0;
+  while (sim.step()) {
+    const core::Vec2 p = sim.agentPos(0);
+    ASSERT_LE(core::dist(p, last), cfg.robot_speed * cfg.dt + 1e-9) << "at t = " << sim.time();
+    last = p;
+    if (arrived < 0.0 && core::dist(p, layer.target) < 1e-9) arrived = sim.time();
+  }
+  EXPECT_NEAR(arrived, 3.0 / cfg.robot_speed, cfg.dt + 1e-9);
 }
 
 TEST(SimulationTest, KingLayerOffStillRunsTheLoop) {
