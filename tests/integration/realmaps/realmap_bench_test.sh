@@ -16,6 +16,11 @@ grep -q '| avz | 1 | 1 (100.0 %) | 0 |' "$work/ok/REPORT.md" || fail "REPORT row
 grep -q 'target >= 99 %): met' "$work/ok/REPORT.md" || fail "REPORT verdict"
 [ -f "$work/ok/runs/avz-1/summary.json" ] || fail "no summary.json"
 
+# --report-only rebuilds the same REPORT.md from trials.csv.
+cp "$work/ok/REPORT.md" "$work/report1.md"
+python3 "$tool" --out "$work/ok" --agents 2 --report-only || fail "--report-only exit $?"
+cmp -s "$work/ok/REPORT.md" "$work/report1.md" || fail "--report-only differs: $(diff "$work/report1.md" "$work/ok/REPORT.md")"
+
 # The same again with --resume: nothing to run, the same report.
 python3 "$tool" --bin-dir "$bin" --out "$work/ok" --seeds 1 --agents 2 --jobs 1 --no-render --resume \
   --map "$root/tests/data/maps/bench/avz/avz.yaml" > "$work/resume.txt" || fail "resume exit $?"
@@ -48,4 +53,11 @@ python3 "$tool" --bin-dir "$bin" --out "$work/x" --map "$work/none.yaml" 2> "$wo
 set -e
 [ $rc1 -eq 2 ] && grep -q -- '--seeds' "$work/e1.txt" || fail "--seeds 0: exit $rc1 $(cat "$work/e1.txt")"
 [ $rc2 -eq 2 ] && grep -q 'no such map YAML' "$work/e2.txt" || fail "missing map: exit $rc2 $(cat "$work/e2.txt")"
+# docs/realmaps/REPORT.md is what --report-only makes of docs/realmaps/trials.csv.
+if [ -f "$root/docs/realmaps/trials.csv" ]; then
+  cp -r "$root/docs/realmaps" "$work/docs"
+  python3 "$tool" --out "$work/docs" --report-only > /dev/null || true
+  cmp -s "$work/docs/REPORT.md" "$root/docs/realmaps/REPORT.md" \
+    || fail "docs/realmaps/REPORT.md is not generated from its trials.csv: $(diff "$root/docs/realmaps/REPORT.md" "$work/docs/REPORT.md" | head -20)"
+fi
 echo "realmap_bench: ok"
