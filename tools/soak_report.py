@@ -2,7 +2,7 @@
 """The report of a tools/soak.sh run (report.txt), from its rss.csv and the
 demo's metrics.json. Also usable on its own:
 
-    tools/soak_report.py OUT_DIR [--status N] [--warmup S] [--plot PNG]
+    tools/soak_report.py OUT_DIR [--status N] [--warmup S] [--plot PNG] [--windows S]
 
 Prints per process life the RSS after its warm-up, at the end, the growth and
 the least-squares slope (the end samples swing with the heap's peaks); the
@@ -14,7 +14,10 @@ no path by it; onboard kills: that robot moving again) and how many within 10 s 
 next to the same measure at fault-free moments of the run (world poses:
 how often a busy fleet has a robot waiting anyway); the onboard RSS at the ends of its lives
 against 16 MiB. --plot draws the RSS of every process life over time (needs
-python3-matplotlib). Exit status 1 if the launcher failed, a fault did not
+python3-matplotlib). --windows S adds, for every process life of at least
+two windows, the least-squares slope in each S-second window from the
+life's first sample, and from each window's start to the end (does the
+growth level off?). Exit status 1 if the launcher failed, a fault did not
 recover or a process did not exit cleanly."""
 import argparse
 import csv
@@ -54,6 +57,22 @@ def rss_table(out, warmup):
               f" {slope(w):11.1f}")
         ends.setdefault(name.split(":")[0], []).append(max(x[1] for x in s))
     return ends
+
+
+def windows(out, width):
+    """Per process life: slopes per `width`-second window and from each window start on."""
+    by = {}
+    for r in csv.DictReader(open(out + "/rss.csv")):
+        by.setdefault((r["name"], r["pid"]), []).append((float(r["t_s"]), int(r["rss_kb"])))
+    for (name, pid), s in sorted(by.items()):
+        t0, span = s[0][0], s[-1][0] - s[0][0]
+        k = int(span // width)
+        if k < 2:
+            continue
+        per = [slope([x for x in s if i * width <= x[0] - t0 < (i + 1) * width]) for i in range(k)]
+        on = [slope([x for x in s if x[0] - t0 >= i * width]) for i in range(1, k)]
+        print(f"{name} ({pid}) kB/min per {width:.0f} s window: " + ", ".join(f"{v:.1f}" for v in per) +
+              f"; from {width:.0f}, {2 * width:.0f}, ... s to the end: " + ", ".join(f"{v:.1f}" for v in on))
 
 
 def plot(out, png):
@@ -156,10 +175,13 @@ def main():
     ap.add_argument("--status", type=int, default=0)
     ap.add_argument("--warmup", type=float, default=60.0)
     ap.add_argument("--plot", help="write the RSS plot to this PNG")
+    ap.add_argument("--windows", type=float, help="slopes per window of this many seconds")
     a = ap.parse_args()
     if a.plot:
         plot(a.out, a.plot)
     ends = rss_table(a.out, a.warmup)
+    if a.windows:
+        windows(a.out, a.windows)
     onboard = ends.get("pecman-onboard", [])
     if onboard:
         over = sum(1 for k in onboard if k > ONBOARD_RSS_GOAL_KB)

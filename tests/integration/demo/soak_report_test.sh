@@ -57,6 +57,12 @@ expect "restart-central: 2; recovered 2, within 10 s 1 (50 %); times [s] 6.5, 12
 expect "restart-central in control (driving, or held by its stop zone, the King or no path): 2; recovered 2, within 10 s 2 (100 %); times [s] 3.0, 8.0"
 expect "fault-free baseline of the restart measure: 26 moments; every robot driving within 10 s at 23 (88 %); median 1.8 s; 0 not within 60 s"
 expect "kill-onboard: 1; recovered 1, within 10 s 1 (100 %); times [s] 4.2"
+# --windows: per-window slopes of the lives that span two windows or more
+# (central 11: 200-260 s, 320-380 s; then 320-440 s with the dip).
+win=$("$script" "$dir" --windows 100)
+grep -qF "pecman-central (11) kB/min per 100 s window: 10000.0, 1000.0; from 100, 200, ... s to the end: -250.0" <<<"$win" \
+  || { echo "--windows: $win" >&2; exit 1; }
+if grep -q "pecman-central (10) kB/min" <<<"$win"; then echo "a life shorter than two windows got slopes" >&2; exit 1; fi
 # A fault that did not recover fails the report.
 sed -i 's/"pass": true, "fleet_resumed_after_s": 12.0/"pass": false, "timed_out_s": 40.0/' "$dir/demo/metrics.json"
 if "$script" "$dir" >/dev/null; then echo "a fault without recovery must fail" >&2; exit 1; fi
