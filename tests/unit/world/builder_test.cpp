@@ -141,7 +141,8 @@ std::string writeSolidMap(const std::string& name, int free_from, int free_to, i
   return yaml;
 }
 
-TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
+// Two robots without starts (automatic), source test.yaml.
+WorldConfig twoRobots() {
   WorldConfig c;
   c.source = "test.yaml";
   for (int i = 1; i <= 2; ++i) {
@@ -149,18 +150,28 @@ TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
     r.name = "robot" + std::to_string(i);
     c.robots.push_back(r);
   }
+  return c;
+}
+
+// Every start inside writeSolidMap's free room of cells [10, 50) (1..5 m).
+void expectStartsInTheRoom(const BuiltWorld& w) {
+  for (const core::Pose2& p : w.starts) {
+    EXPECT_GT(p.x, 1.0);
+    EXPECT_LT(p.x, 5.0);
+    EXPECT_GT(p.y, 1.0);
+    EXPECT_LT(p.y, 5.0);
+  }
+}
+
+TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
+  WorldConfig c = twoRobots();
   c.world.map_yaml = writeSolidMap("solid_all", 0, 0);  // every cell occupied
   const auto none = buildWorld(c);
   EXPECT_FALSE(none.ok()) << "robots were placed in an all-occupied map";
   c.world.map_yaml = writeSolidMap("solid_room", 10, 50);  // a free 4 x 4 m room
   const auto w = buildWorld(c);
   ASSERT_TRUE(w.ok()) << w.error().message;
-  for (const core::Pose2& p : w->starts) {
-    EXPECT_GT(p.x, 1.0);
-    EXPECT_LT(p.x, 5.0);
-    EXPECT_GT(p.y, 1.0);
-    EXPECT_LT(p.y, 5.0);
-  }
+  expectStartsInTheRoom(*w);
   // An explicit start in the solid (clear of every outline) is refused too.
   c.robots[0].start = core::Pose2{7.5, 7.5, 0.0};
   c.robots[1].start = core::Pose2{3.0, 3.0, 0.0};
@@ -173,22 +184,11 @@ TEST(WorldBuilder, NoRobotStartsInsideTheSolidOfAMap) {
 // A SLAM map's unknown exterior is no place for automatic starts or
 // pedestrians: before, it was the largest free region (84 of 100 m^2 here).
 TEST(WorldBuilder, AutomaticStartsAndPedestriansStayInAMapsKnownFreeCells) {
-  WorldConfig c;
-  c.source = "test.yaml";
-  for (int i = 1; i <= 2; ++i) {
-    RobotParams r;
-    r.name = "robot" + std::to_string(i);
-    c.robots.push_back(r);
-  }
+  WorldConfig c = twoRobots();
   c.world.map_yaml = writeSolidMap("unknown_around", 10, 50, 128);  // a free 4 x 4 m room in unknown
   const auto w = buildWorld(c);
   ASSERT_TRUE(w.ok()) << w.error().message;
-  for (const core::Pose2& p : w->starts) {
-    EXPECT_GT(p.x, 1.0);
-    EXPECT_LT(p.x, 5.0);
-    EXPECT_GT(p.y, 1.0);
-    EXPECT_LT(p.y, 5.0);
-  }
+  expectStartsInTheRoom(*w);
   ASSERT_TRUE(w->walkable);
   EXPECT_TRUE(w->walkable(core::Vec2(3, 3)));
   EXPECT_FALSE(w->walkable(core::Vec2(8, 8)));  // unknown
