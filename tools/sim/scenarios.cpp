@@ -142,6 +142,115 @@ struct FreeGrid {
   std::vector<std::uint8_t> blocked;
 };
 
+// The cells of the largest labelled component (FreeGrid::label's numbering).
+std::vector<std::size_t> largestComponent(const std::vector<int>& comp, int ncomp) {
+  std::vector<std::size_t> size(static_cast<std::size_t>(ncomp) + 1, 0);
+  for (int c : comp) ++size[static_cast<std::size_t>(c)];
+  std::size_t largest = 0;
+  for (std::size_t c = 1; c < size.size(); ++c) {
+    if (size[c] > size[largest] || largest == 0) largest = c;
+  }
+  std::vector<std::size_t> pool;
+  for (std::size_t i = 0; i < comp.size(); ++i) {
+    if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) pool.push_back(i);
+  }
+  return pool;
+}
+
+// Automatic start/goal pairs (see scenarioOnWalls) in the largest component
+// of `comp` (FreeGrid::label's), appended to s.starts / s.goals. `known`:
+// the free space is a map's known-free cells (for the error text).
+core::Result<void> pickPairs(const FreeGrid& g, const std::vector<int>& comp, int ncomp, int agents,
+                             std::uint64_t seed, double robot_radius, bool known, Scenario& s) {
+  const double res = g.res;
+  const std::vector<std::size_t> pool = largestComponent(comp, ncomp);
+  if (pool.size() < 2) {
+    return core::makeError(std::string("the map has no ") + (known ? "known-" : "") +
+                           "free space for a robot of radius " + std::to_string(robot_radius) + " m");
+  }
+  // Every start and goal keeps `apart` from every other one: robots standing
+  // at their ends must not overlap (a patrol sends them back to their
+  // starts). Before, goals were the farthest of 400 samples and clustered
+  // in the far corners: three of 8 goals within 0.5 m of each other, so at
+  // most one of those robots could ever arrive.
+  const double apart = 2.0 * robot_radius + 0.5;
+  // Nor may a robot standing at one of its ends cut another's way: on
+  // building_31 (seed 1) a goal in a dead end lay behind another robot's goal
+  // 1.9 m before it, and that robot stood there from its arrival on while
+  // the other had no path for 5,860 steps. Every agent's goal must be
+  // reached from its start with a disc blocked around every other agent's
+  // start and goal (its body and the passing robot's clearance; a
+  // patrol parks robots at both); the disc is `apart` (1.6 m for the
+  // simulator's 0.55 m clearance), not the bare 2 radii, so that no path
+  // has to squeeze past a standing robot (gdc-3ne, seed 1: a goal 1.6 m from
+  // another's could be reached only through such a squeeze, and was not). A
+  // new pair is the farthest candidate goal (or, see below, a far one) that
+  // keeps this for itself and every pair placed before it; at most kChecks
+  // candidates per agent are tried (each check floods the grid once per
+  // placed agent).
+  constexpr int kChecks = 200;
+  const double parked = apart;
+  std::vector<Vec2> taken;  // starts[0], goals[0], starts[1], ...
+  const auto clear = [&](const Vec2& p) {
+    return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
+  };
+  // Agent k's ends, and every other end in `taken` plus extra.
+  const auto free_way = [&](std::size_t k, Vec2 from, Vec2 to, std::initializer_list<Vec2> extra) {
+    std::vector<Vec2> others(extra);
+    for (std::size_t e = 0; e < taken.size(); ++e) {
+      if (e / 2 != k) others.push_back(taken[e]);
+    }
+    return g.connectsAround(from, to, others, parked);
+  };
+  core::Rng rng(seed ^ 0xA11CE);
+  for (int i = 0; i < agents; ++i) {
+    const auto self = static_cast<std::size_t>(i);
+    bool placed = false, cut = false;
+    int checks = 0;
+    for (int attempt = 0; attempt < 200 && !placed && checks < kChecks; ++attempt) {
+      const Vec2 a = g.centre(pool[rng.below(pool.size())]);
+      if (!clear(a)) continue;
+      std::vector<Vec2> candidates;
+      for (int k = 0; k < 400; ++k) {
+        const Vec2 b = g.centre(pool[rng.below(pool.size())]);
+        if (clear(b) && core::dist(a, b) >= apart) candidates.push_back(b);
+      }
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [&](const Vec2& u, const Vec2& v) { return core::dist(a, u) > core::dist(a, v); });
+      // The farthest three, then farther than 7/8, 3/4, 2/3 and half of
+      // them: the farthest often share one dead end (a corridor's end).
+      const std::size_t m = candidates.size();
+      const std::size_t order[] = {0, 1, 2, m / 8, m / 4, m / 3, m / 2};
+      for (std::size_t k = 0; k < std::size(order) && checks < kChecks && !placed; ++k) {
+        if (order[k] >= m || (k > 0 && order[k] <= order[k - 1])) continue;
+        ++checks;
+        const Vec2 b = candidates[order[k]];
+        bool ok = free_way(self, a, b, {});
+        for (std::size_t j = 0; j < self && ok; ++j) ok = free_way(j, s.starts[j], s.goals[j], {a, b});
+        if (!ok) {
+          cut = true;
+          continue;
+        }
+        s.starts.push_back(a);
+        s.goals.push_back(b);
+        taken.insert(taken.end(), {a, b});
+        placed = true;
+      }
+    }
+    if (!placed) {
+      char region[64];
+      std::snprintf(region, sizeof region, "%.1f m^2", static_cast<double>(pool.size()) * res * res);
+      return core::makeError("the map's free space does not hold " + std::to_string(agents) +
+                             " start/goal pairs " + std::to_string(apart) + " m apart" +
+                             (cut ? " where no robot standing at its start or goal cuts another's way" : "") +
+                             " (placed " + std::to_string(i) + "; the largest connected " +
+                             (known ? "known-" : "") + "free region for the clearance " +
+                             std::to_string(robot_radius) + " m has " + region + ")");
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, double resolution) {
@@ -227,98 +336,8 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
     return s;
   }
   // Automatic: start/goal pairs in the largest free component, far apart.
-  std::vector<std::size_t> size(static_cast<std::size_t>(ncomp) + 1, 0);
-  for (int c : comp) ++size[static_cast<std::size_t>(c)];
-  std::size_t largest = 0;
-  for (std::size_t c = 1; c < size.size(); ++c) {
-    if (size[c] > size[largest] || largest == 0) largest = c;
-  }
-  std::vector<std::size_t> pool;
-  for (std::size_t i = 0; i < comp.size(); ++i) {
-    if (largest > 0 && static_cast<std::size_t>(comp[i]) == largest) pool.push_back(i);
-  }
-  if (pool.size() < 2) {
-    return core::makeError(std::string("the map has no ") + (cells.known_free ? "known-" : "") +
-                           "free space for a robot of radius " + std::to_string(robot_radius) + " m");
-  }
-  // Every start and goal keeps `apart` from every other one: robots standing
-  // at their ends must not overlap (a patrol sends them back to their
-  // starts). Before, goals were the farthest of 400 samples and clustered
-  // in the far corners: three of 8 goals within 0.5 m of each other, so at
-  // most one of those robots could ever arrive.
-  const double apart = 2.0 * robot_radius + 0.5;
-  // Nor may a robot standing at one of its ends cut another's way: on
-  // building_31 (seed 1) a goal in a dead end lay behind another robot's goal
-  // 1.9 m before it, and that robot stood there from its arrival on while
-  // the other had no path for 5,860 steps. Every agent's goal must be
-  // reached from its start with a disc blocked around every other agent's
-  // start and goal (its body and the passing robot's clearance; a
-  // patrol parks robots at both); the disc is `apart` (1.6 m for the
-  // simulator's 0.55 m clearance), not the bare 2 radii, so that no path
-  // has to squeeze past a standing robot (gdc-3ne, seed 1: a goal 1.6 m from
-  // another's could be reached only through such a squeeze, and was not). A
-  // new pair is the farthest candidate goal (or, see below, a far one) that
-  // keeps this for itself and every pair placed before it; at most kChecks
-  // candidates per agent are tried (each check floods the grid once per
-  // placed agent).
-  constexpr int kChecks = 200;
-  const double parked = apart;
-  std::vector<Vec2> taken;  // starts[0], goals[0], starts[1], ...
-  const auto clear = [&](const Vec2& p) {
-    return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
-  };
-  // Agent k's ends, and every other end in `taken` plus extra.
-  const auto free_way = [&](std::size_t k, Vec2 from, Vec2 to, std::initializer_list<Vec2> extra) {
-    std::vector<Vec2> others(extra);
-    for (std::size_t e = 0; e < taken.size(); ++e) {
-      if (e / 2 != k) others.push_back(taken[e]);
-    }
-    return g.connectsAround(from, to, others, parked);
-  };
-  core::Rng rng(seed ^ 0xA11CE);
-  for (int i = 0; i < agents; ++i) {
-    const auto self = static_cast<std::size_t>(i);
-    bool placed = false, cut = false;
-    int checks = 0;
-    for (int attempt = 0; attempt < 200 && !placed && checks < kChecks; ++attempt) {
-      const Vec2 a = g.centre(pool[rng.below(pool.size())]);
-      if (!clear(a)) continue;
-      std::vector<Vec2> candidates;
-      for (int k = 0; k < 400; ++k) {
-        const Vec2 b = g.centre(pool[rng.below(pool.size())]);
-        if (clear(b) && core::dist(a, b) >= apart) candidates.push_back(b);
-      }
-      std::stable_sort(candidates.begin(), candidates.end(),
-                       [&](const Vec2& u, const Vec2& v) { return core::dist(a, u) > core::dist(a, v); });
-      // The farthest three, then farther than 7/8, 3/4, 2/3 and half of
-      // them: the farthest often share one dead end (a corridor's end).
-      const std::size_t m = candidates.size();
-      const std::size_t order[] = {0, 1, 2, m / 8, m / 4, m / 3, m / 2};
-      for (std::size_t k = 0; k < std::size(order) && checks < kChecks && !placed; ++k, ++checks) {
-        if (order[k] >= m || (k > 0 && order[k] <= order[k - 1])) continue;
-        const Vec2 b = candidates[order[k]];
-        bool ok = free_way(self, a, b, {});
-        for (std::size_t j = 0; j < self && ok; ++j) ok = free_way(j, s.starts[j], s.goals[j], {a, b});
-        if (!ok) {
-          cut = true;
-          continue;
-        }
-        s.starts.push_back(a);
-        s.goals.push_back(b);
-        taken.insert(taken.end(), {a, b});
-        placed = true;
-      }
-    }
-    if (!placed) {
-      char region[64];
-      std::snprintf(region, sizeof region, "%.1f m^2", static_cast<double>(pool.size()) * res * res);
-      return core::makeError("the map's free space does not hold " + std::to_string(agents) +
-                             " start/goal pairs " + std::to_string(apart) + " m apart" +
-                             (cut ? " where no robot standing at its start or goal cuts another's way" : "") +
-                             " (placed " + std::to_string(i) + "; the largest connected " +
-                             (cells.known_free ? "known-" : "") + "free region for the clearance " +
-                             std::to_string(robot_radius) + " m has " + region + ")");
-    }
+  if (auto e = pickPairs(g, comp, ncomp, agents, seed, robot_radius, cells.known_free != nullptr, s); !e) {
+    return e.error();
   }
   return s;
 }
