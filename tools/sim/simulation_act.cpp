@@ -124,24 +124,11 @@ void Simulation::move() {
       }
     }
     a.vel = (a.pos - old) / dt;
-    const bool at_goal = core::dist(a.pos, a.goal) <= config_.goal_tolerance;
-    if (a.done) {
-      // Pushed off its goal after its arrival: once the King is 5 m away (or
-      // gone) it plans its way back, as pecman-central's planner does for a
-      // robot no longer at its goal; its arrival time stays the first one.
-      // (Straight back while the King passed drove it into the King's way
-      // again: eng8-1f seed 10.)
-      const int k = a.cmd.king;
-      const bool king_near = k >= 0 && static_cast<std::size_t>(k) < agents_.size() && k != a.id &&
-                             !agents_[static_cast<std::size_t>(k)]->done &&
-                             core::dist(agents_[static_cast<std::size_t>(k)]->pos, a.pos) < 5.0;
-      if (!at_goal && !king_near) a.done = false;
-      continue;
-    }
-    if (at_goal) {
+    if (a.done) continue;  // pushed after its arrival
+    if (core::dist(a.pos, a.goal) <= config_.goal_tolerance) {
       a.done = true;
-      if (!a.res.reached) a.res.time_s = time_ + dt;
       a.res.reached = true;
+      a.res.time_s = time_ + dt;
       a.progress.idle(time_ + dt);
     } else if (a.progress.update(time_ + dt, a.pos, a.goal) == core::ProgressWatch::Event::kStuck) {
       ++a.res.stuck_episodes;  // reported, not acted on (the planner's own no-path rebuild stays)
