@@ -18,14 +18,11 @@ void Coordinator::resolvePushes(const Input& in, int king, const Motion& m,
   const AgentState& K = in.agents[king];
   const core::Segment sweep{m.from, m.to};
   // Blockers: agents the King's next step would touch (their own motion this
-  // step included), nearest ahead first. Parked agents (at their goals) too:
-  // they are robots that can make way, not walls (a King next to one in a
-  // corner, or behind one in a corridor, waited for good: corridor seed 61,
-  // eng8-1f seed 10); they drive back to their goals afterwards.
+  // step included), nearest ahead first.
   blockers_.clear();
   for (std::size_t i = 0; i < in.agents.size(); ++i) {
     const AgentState& a = in.agents[i];
-    if (static_cast<int>(i) == king) continue;
+    if (static_cast<int>(i) == king || !a.active) continue;
     const double reach = K.radius + a.radius + params_.contact_margin + a.max_speed * in.dt;
     const bool ahead = (a.pos - m.from).dot(m.dir) > 0.0;
     const bool touches_next = core::dist(a.pos, m.to) < K.radius + a.radius;
@@ -85,9 +82,10 @@ bool Coordinator::planChain(const Input& in, int king, int first, const Motion& 
     const AgentState& P = in.agents[mv.idx];
     const core::Segment sweep{P.pos, mv.target};
     if (!moveClear(in.walls, P.pos, mv.target, P.radius)) return false;
+    if (hitsParked(in, mv.idx, sweep, P.radius)) return false;  // as good as a wall
     for (std::size_t j = 0; j < in.agents.size(); ++j) {
       const AgentState& C = in.agents[j];
-      if (static_cast<int>(j) == king) continue;
+      if (static_cast<int>(j) == king || !C.active) continue;
       // Moved by an earlier chain or scatter this step: it will be at its
       // target, which this chain must not reach.
       if (pushed_[j]) {

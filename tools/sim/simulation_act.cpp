@@ -80,9 +80,7 @@ void Simulation::move() {
   for (auto& ap : agents_) {
     Agent& a = *ap;
     const auto i = static_cast<std::size_t>(a.id);
-    // An agent at its goal stays there unless the King layer pushes it out of
-    // the King's way (it has arrived; where it is pushed to is its business).
-    if ((a.done && a.cmd.mode != core::CoordMode::kPushed) || faults_->estopped(i, time_)) {  // e-stop: stale plan -> 0
+    if (a.done || faults_->estopped(i, time_)) {  // onboard e-stop: stale plan -> zero velocity
       a.vel = Vec2(0, 0);
       continue;
     }
@@ -124,7 +122,6 @@ void Simulation::move() {
       }
     }
     a.vel = (a.pos - old) / dt;
-    if (a.done) continue;  // pushed after its arrival
     if (core::dist(a.pos, a.goal) <= config_.goal_tolerance) {
       a.done = true;
       a.res.reached = true;

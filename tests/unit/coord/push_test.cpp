@@ -100,11 +100,7 @@ TEST(KingPush, AChainAgainstAWallScattersTheFirstBlocker) {
   EXPECT_EQ(w.out[0].mode, CoordMode::kHold);
 }
 
-// A parked agent (at its goal) in the chain's way is a robot that makes
-// way, not a wall: it is pushed along with the blocker (before, the blocker
-// scattered and a King boxed in by a parked agent waited for good: corridor
-// seed 61 once pushes obeyed the robot's speed, eng8-1f seed 10).
-TEST(KingPush, AParkedAgentInTheWayIsPushedAlongToo) {
+TEST(KingPush, AParkedAgentIsAsGoodAsAWall) {
   World w;
   addKing(w, Vec2(2.0, 0.0));
   const int b = w.add(Vec2(1.05, 0.0), Vec2(-10, 0));
@@ -115,11 +111,10 @@ TEST(KingPush, AParkedAgentInTheWayIsPushedAlongToo) {
   auto r = w.step(c);
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(w.agents[parked].active);
-  EXPECT_EQ(r->scattered, 0);
+  EXPECT_EQ(r->scattered, 1) << "the blocker cannot be pushed into the parked agent";
+  EXPECT_EQ(w.out[parked].mode, CoordMode::kFollow) << "a parked agent is never moved";
   ASSERT_EQ(w.out[b].mode, CoordMode::kPushed);
-  ASSERT_EQ(w.out[parked].mode, CoordMode::kPushed) << "the parked agent makes way";
-  EXPECT_GE(core::dist(w.out[b].target, w.out[parked].target), 1.0) << "the chain's targets overlap";
-  EXPECT_GT(w.out[parked].target.x(), w.agents[parked].pos.x()) << "pushed along the King's way";
+  EXPECT_GE(core::dist(w.out[b].target, w.agents[parked].pos), 1.0);
 }
 
 TEST(KingPush, AKingBehindAChainAtAWallStillReachesItsGoalWithoutContact) {
