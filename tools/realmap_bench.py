@@ -138,9 +138,9 @@ def report(rows, out, agents):
     started = [r for r in rows if r["status"] != "no-start"]
     if len(started) != len(rows):
         ok_s = sum(int(r["all_arrived"]) for r in started)
-        lines += [f"Of the {len(started)} runs the picker could place (the other {len(rows) - len(started)} "
-                  f"maps and seeds hold no {agents} start/goal pairs under its rules), every robot arrived in "
-                  f"{ok_s} ({pct(ok_s, len(started))}).", ""]
+        lines += [f"Of the {len(started)} runs the picker could place (for the other {len(rows) - len(started)} "
+                  f"map and seed pairs it found no {agents} start/goal pairs under its rules), every robot "
+                  f"arrived in {ok_s} ({pct(ok_s, len(started))}).", ""]
     bad = [r for r in rows if r["all_arrived"] != "1" or int(r["wall_collisions"] or 0) > 0 or
            (r["max_replans"] != "" and int(r["max_replans"]) > TARGET_REPLANS)]
     if bad:
