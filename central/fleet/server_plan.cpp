@@ -144,17 +144,6 @@ void FleetServer::planRobot(Planning& p, double t) {
 
 namespace {
 
-const char* modeName(core::CoordMode m) {
-  switch (m) {
-    case core::CoordMode::kFollow: return "follow";
-    case core::CoordMode::kKing: return "King";
-    case core::CoordMode::kFlee: return "flee";
-    case core::CoordMode::kPushed: return "pushed";
-    case core::CoordMode::kHold: return "hold";
-  }
-  return "?";
-}
-
 std::string xy(core::Vec2 p) {
   char b[64];
   std::snprintf(b, sizeof b, "(%.2f, %.2f)", p.x(), p.y());
@@ -174,7 +163,7 @@ void FleetServer::watchProgress(Planning& p, const RobotSnapshot& self, bool at_
     log::warn(name + ": stuck: no progress towards its goal " + xy(*goal) + " for " +
               std::to_string(static_cast<int>(p.progress.sinceProgress(t))) + " s, at " + xy(self.pose.position()) +
               "; " + (poses == 0 ? std::string("no path") : "a plan of " + std::to_string(poses) + " poses") +
-              "; coordination " + (self.coord_valid ? modeName(self.coord.mode) : "none"));
+              "; coordination " + (self.coord_valid ? core::toString(self.coord.mode) : "none"));
   } else if (e == core::ProgressWatch::Event::kEnded) {
     log::info(name + ": no longer stuck after " + std::to_string(static_cast<int>(p.progress.lastEpisode())) + " s (" +
               (!watching ? (at_goal ? "at its goal" : "no goal or no pose") : "moving towards its goal") + ")");

@@ -23,6 +23,18 @@ struct TrackedObstacle {
 /// to `target`. kHold: stand still.
 enum class CoordMode : std::uint8_t { kFollow = 0, kKing = 1, kFlee = 2, kPushed = 3, kHold = 4 };
 
+/// "follow", "king", "flee", "pushed", "hold" (logs, result files).
+inline const char* toString(CoordMode m) {
+  switch (m) {
+    case CoordMode::kFollow: return "follow";
+    case CoordMode::kKing: return "king";
+    case CoordMode::kFlee: return "flee";
+    case CoordMode::kPushed: return "pushed";
+    case CoordMode::kHold: return "hold";
+  }
+  return "?";
+}
+
 struct CoordCommand {
   CoordMode mode = CoordMode::kFollow;
   Vec2 target{0.0, 0.0};   ///< [m], map frame; used by kFlee and kPushed

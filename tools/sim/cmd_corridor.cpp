@@ -113,7 +113,7 @@ nlohmann::json trialJson(const sim::corridor::CorridorTrial& t) {
   nlohmann::json log = nlohmann::json::array();
   for (const auto& c : t.contact_log) {
     log.push_back({{"t", c.t}, {"agents", {c.a, c.b}},
-                   {"modes", {sim::corridor::modeName(c.mode_a), sim::corridor::modeName(c.mode_b)}},
+                   {"modes", {core::toString(c.mode_a), core::toString(c.mode_b)}},
                    {"parked", {c.parked_a, c.parked_b}}, {"gap_m", c.gap_m}});
   }
   j["contact_log"] = log;

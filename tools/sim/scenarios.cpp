@@ -1,6 +1,7 @@
 // The seven procedural floor plans of PECMAN Table I, cross-mode agents and
 // the solvability check.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -189,7 +190,6 @@ core::Result<void> pickPairs(const FreeGrid& g, const std::vector<int>& comp, in
   // candidates per agent are tried (each check floods the grid once per
   // placed agent).
   constexpr int kChecks = 200;
-  const double parked = apart;
   std::vector<Vec2> taken;  // starts[0], goals[0], starts[1], ...
   const auto clear = [&](const Vec2& p) {
     return std::none_of(taken.begin(), taken.end(), [&](const Vec2& q) { return core::dist(p, q) < apart; });
@@ -200,7 +200,7 @@ core::Result<void> pickPairs(const FreeGrid& g, const std::vector<int>& comp, in
     for (std::size_t e = 0; e < taken.size(); ++e) {
       if (e / 2 != k) others.push_back(taken[e]);
     }
-    return g.connectsAround(from, to, others, parked);
+    return g.connectsAround(from, to, others, apart);
   };
   core::Rng rng(seed ^ 0xA11CE);
   for (int i = 0; i < agents; ++i) {
@@ -265,8 +265,8 @@ bool reachable(const core::WallMap& map, Vec2 from, Vec2 to, double radius, doub
 MapCells mapCells(core::OccupancyGrid grid, double occupied_above, double free_below) {
   auto g = std::make_shared<const core::OccupancyGrid>(std::move(grid));
   // The cell under p (map frame), or nothing outside the grid.
-  const auto cell = [g](core::Vec2 p) -> std::optional<std::int8_t> {
-    const double c = std::cos(g->origin.yaw), s = std::sin(g->origin.yaw);
+  const double c = std::cos(g->origin.yaw), s = std::sin(g->origin.yaw);
+  const auto cell = [g, c, s](core::Vec2 p) -> std::optional<std::int8_t> {
     const double dx = p.x() - g->origin.x, dy = p.y() - g->origin.y;
     const double gx = (c * dx + s * dy) / g->resolution, gy = (-s * dx + c * dy) / g->resolution;
     if (!(gx >= 0.0 && gy >= 0.0 && gx < g->width && gy < g->height)) return std::nullopt;
@@ -304,13 +304,14 @@ core::Result<Scenario> scenarioOnWalls(std::string name, core::WallMap walls, in
   // the bounding box, sometimes occupied pixels; the disc test keeps them
   // off the 1-2 pixel laser rays that reach out into the unknown.
   const bool automatic = starts.empty();
+  std::array<Vec2, 8> rim;
+  for (std::size_t k = 0; k < rim.size(); ++k) {
+    const double a = static_cast<double>(k) * M_PI / 4.0;
+    rim[k] = robot_radius * Vec2(std::cos(a), std::sin(a));
+  }
   const auto known_disc = [&](Vec2 p) {
-    if (!cells.known_free(p)) return false;
-    for (int k = 0; k < 8; ++k) {
-      const double a = k * M_PI / 4.0;
-      if (!cells.known_free(p + robot_radius * Vec2(std::cos(a), std::sin(a)))) return false;
-    }
-    return true;
+    return cells.known_free(p) &&
+           std::all_of(rim.begin(), rim.end(), [&](const Vec2& d) { return cells.known_free(p + d); });
   };
   const SolidFn unplaceable = [&](Vec2 p) {
     return (cells.solid && cells.solid(p)) || (automatic && cells.known_free && !known_disc(p));

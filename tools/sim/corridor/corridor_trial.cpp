@@ -23,16 +23,6 @@ core::Result<Policy> parsePolicy(const std::string& name) {
   return core::makeError("unknown policy '" + name + "': expected king, orca or none");
 }
 
-const char* modeName(core::CoordMode m) {
-  switch (m) {
-    case core::CoordMode::kFollow: return "follow";
-    case core::CoordMode::kKing: return "king";
-    case core::CoordMode::kFlee: return "flee";
-    case core::CoordMode::kPushed: return "pushed";
-    case core::CoordMode::kHold: return "hold";
-  }
-  return "?";
-}
 
 
 CorridorTrial runCorridorTrial(const TrialConfig& cfg, const core::Clock* clock) {

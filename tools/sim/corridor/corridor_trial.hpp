@@ -53,7 +53,6 @@ struct Contact {
   bool parked_a = false, parked_b = false;    ///< at its goal already
   double gap_m = 0.0;                         ///< centre distance minus radii (< 0)
 };
-const char* modeName(core::CoordMode m);
 
 struct CorridorTrial {
   std::uint64_t seed = 0;
