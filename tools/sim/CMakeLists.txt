@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The simulator library (used by pecman-sim and the tests).
 pecman_add_library(sim
-  SOURCES path_follow.cpp smart_bench.cpp known_walls.cpp layout.cpp scenarios.cpp
+  SOURCES path_follow.cpp smart_bench.cpp known_walls.cpp layout.cpp scenarios.cpp scenario_walls.cpp
           scenario_plans.cpp simulation.cpp simulation_sense.cpp simulation_act.cpp
           result_json.cpp faults.cpp planner_cache.cpp
   DEPS pecman::planner pecman::core nlohmann_json::nlohmann_json)
